@@ -1,0 +1,131 @@
+//! LuGre friction (Annex A, de Wit et al. 1995) with the asymmetric parameters of Table 6.10.
+//! The Stribeck curve uses the fitted exponent α of eq. 6.2.
+
+#[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize, serde::Serialize)]
+pub struct LuGreSide {
+    pub coulomb_n: f64,
+    pub static_n: f64,
+    pub stribeck_velocity_m_s: f64,
+    /// bristle stiffness σ0, N/m
+    pub sigma0_n_m: f64,
+    /// bristle damping σ1, N·s/m
+    pub sigma1_ns_m: f64,
+    /// viscous coefficient σ2, N·s/m
+    pub sigma2_ns_m: f64,
+    pub alpha: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize, serde::Serialize)]
+pub struct LuGreParams {
+    pub positive: LuGreSide,
+    pub negative: LuGreSide,
+}
+
+impl LuGreParams {
+    /// Table 6.10.
+    pub fn table_6_10() -> Self {
+        LuGreParams {
+            positive: LuGreSide {
+                coulomb_n: 271.65,
+                static_n: 1364.15,
+                stribeck_velocity_m_s: 0.006968,
+                sigma0_n_m: 5.0e6,
+                sigma1_ns_m: 0.1,
+                sigma2_ns_m: 1712.65,
+                alpha: 0.48,
+            },
+            negative: LuGreSide {
+                coulomb_n: 235.29,
+                static_n: 1124.50,
+                stribeck_velocity_m_s: 0.008257,
+                sigma0_n_m: 2.5e6,
+                sigma1_ns_m: 0.1,
+                sigma2_ns_m: 1183.28,
+                alpha: 0.67,
+            },
+        }
+    }
+
+    fn side(&self, v: f64) -> &LuGreSide {
+        if v >= 0.0 {
+            &self.positive
+        } else {
+            &self.negative
+        }
+    }
+
+    /// Steady-state friction force at constant velocity (eq. A.5 with exponent α).
+    pub fn steady_state_force(&self, v: f64) -> f64 {
+        let s = self.side(v);
+        v.signum() * s.stribeck_force(v) + s.sigma2_ns_m * v
+    }
+}
+
+impl LuGreSide {
+    /// σ0·g(v) = Fc + (Fs − Fc)·exp(−(|v|/vs)^α)
+    fn stribeck_force(&self, v: f64) -> f64 {
+        self.coulomb_n + (self.static_n - self.coulomb_n) * (-(v.abs() / self.stribeck_velocity_m_s).powf(self.alpha)).exp()
+    }
+}
+
+/// Bristle state of the LuGre model.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Deserialize, serde::Serialize)]
+pub struct LuGre {
+    /// average bristle deflection z, m
+    pub bristle_m: f64,
+}
+
+/// Friction force for a trial end-of-step velocity, and its derivative.
+#[derive(Debug, Clone, Copy)]
+pub struct FrictionEval {
+    pub force_n: f64,
+    pub dforce_dv: f64,
+    pub bristle_m: f64,
+}
+
+impl LuGre {
+    /// Implicit (backward Euler) update of dz/dt = v − |v|·z/g(v) for the end-of-step velocity
+    /// `v`, which keeps the bristle stable whatever dt; returns F = σ0 z + σ1 ż + σ2 v.
+    pub fn evaluate(&self, params: &LuGreParams, dt: f64, v: f64) -> FrictionEval {
+        let f = |v: f64| {
+            let s = params.side(v);
+            let g = s.stribeck_force(v) / s.sigma0_n_m;
+            let z = (self.bristle_m + dt * v) / (1.0 + dt * v.abs() / g);
+            let zdot = (z - self.bristle_m) / dt;
+            (s.sigma0_n_m * z + s.sigma1_ns_m * zdot + s.sigma2_ns_m * v, z)
+        };
+        let (force, z) = f(v);
+        let h = 1e-7;
+        let dforce_dv = (f(v + h).0 - f(v - h).0) / (2.0 * h);
+        FrictionEval { force_n: force, dforce_dv, bristle_m: z }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Driving the bristle model at constant velocity converges to the steady-state curve A.5
+    /// with the Table 6.10 values (Coulomb 271.65 N, static 1364.15 N, σ2 1712.65 N·s/m …).
+    #[test]
+    fn converges_to_table_6_10_steady_state() {
+        let p = LuGreParams::table_6_10();
+        for v in [0.001, 0.005, 0.02, 0.1, -0.001, -0.02, -0.1] {
+            let mut state = LuGre::default();
+            let dt = 1e-4;
+            let mut force = 0.0;
+            for _ in 0..40000 {
+                let e = state.evaluate(&p, dt, v);
+                state.bristle_m = e.bristle_m;
+                force = e.force_n;
+            }
+            let expect = p.steady_state_force(v);
+            assert!((force - expect).abs() < 1e-3 * expect.abs(), "v {v}: {force} vs {expect}");
+        }
+        // spot values from Table 6.10: at 0.1 m/s the positive side is ≈ Fc + σ2·v
+        let f = p.steady_state_force(0.1);
+        assert!((f - (271.65 + 1712.65 * 0.1)).abs() < 60.0, "{f}");
+        // break-away near zero velocity approaches the static force
+        assert!((p.steady_state_force(1e-9) - 1364.15).abs() < 5.0);
+    }
+}

@@ -1,0 +1,26 @@
+//! # VSDEHA — Variable Speed Digital Electro-Hydraulic Actuator
+//!
+//! The physics (thesis ch. 5–7) knows nothing of FMI: components own their equations and a
+//! `step`, the [`vsdeha::Vsdeha`] actuator composes them, and the [`fmi`] module exports any
+//! [`actuator::Actuator`] as an FMI 2.0 co-simulation unit. All quantities are SI.
+
+pub mod actuator;
+pub mod config;
+pub mod control;
+pub mod energy;
+pub mod error;
+pub mod fmi;
+pub mod hydraulics;
+pub mod motor;
+pub mod pump;
+pub mod table;
+pub mod vsdeha;
+
+pub use error::ModelError;
+
+/// Litres per minute in m³/s.
+pub const LPM: f64 = 1.0e-3 / 60.0;
+/// One bar in Pa.
+pub const BAR: f64 = 1.0e5;
+/// rad/s per rpm.
+pub const RPM: f64 = std::f64::consts::PI / 30.0;

@@ -1,0 +1,98 @@
+//! Electric drive of the DHP (§5.3.5, §5.4.2, §5.5.7): the Krause dq induction machine under
+//! indirect field-oriented speed control, or the reduced model the thesis used in its
+//! hydraulic simulations (2nd-order speed response, power from the Annex B loss tables).
+
+pub mod dq;
+pub mod ifoc;
+pub mod losses;
+pub mod params;
+pub mod reduced;
+
+pub use params::MotorParams;
+
+use serde::{Deserialize, Serialize};
+
+/// Energy passed through the drive, J, cumulative.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct DriveEnergy {
+    /// grid-side input (inverter + motor), eq. 7.1
+    pub electrical_j: f64,
+    /// delivered to the pump shaft, eq. 7.2
+    pub shaft_j: f64,
+    pub inverter_loss_j: f64,
+    pub stator_copper_loss_j: f64,
+    pub rotor_copper_loss_j: f64,
+    pub core_loss_j: f64,
+    pub friction_windage_loss_j: f64,
+    /// motor and inverter losses the reduced model takes lumped from Annex B
+    pub lumped_loss_j: f64,
+    /// change of rotor kinetic energy plus magnetic energy since the start
+    pub stored_change_j: f64,
+}
+
+impl DriveEnergy {
+    pub fn losses_j(&self) -> f64 {
+        self.inverter_loss_j
+            + self.stator_copper_loss_j
+            + self.rotor_copper_loss_j
+            + self.core_loss_j
+            + self.friction_windage_loss_j
+            + self.lumped_loss_j
+    }
+}
+
+/// Which motor model drives the pump shaft.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MotorModelKind {
+    /// Krause dq machine with IFOC, simulated with the hydraulics
+    Dq,
+    /// 2nd-order speed response, Annex B loss tables
+    Reduced,
+}
+
+/// The drive: speed command in, shaft speed out, energy integrated.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Drive {
+    Dq(Box<dq::DqDrive>),
+    Reduced(reduced::ReducedDrive),
+}
+
+/// What the drive reports after a step.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DriveOutput {
+    pub speed_rad_s: f64,
+    pub electrical_power_w: f64,
+    pub electromagnetic_torque_nm: f64,
+}
+
+impl Drive {
+    pub fn new(kind: MotorModelKind, params: &MotorParams, initial_speed_rad_s: f64) -> Self {
+        match kind {
+            MotorModelKind::Dq => Drive::Dq(Box::new(dq::DqDrive::new(params.clone(), initial_speed_rad_s))),
+            MotorModelKind::Reduced => Drive::Reduced(reduced::ReducedDrive::new(params.clone(), initial_speed_rad_s)),
+        }
+    }
+
+    pub fn speed_rad_s(&self) -> f64 {
+        match self {
+            Drive::Dq(d) => d.speed_rad_s(),
+            Drive::Reduced(d) => d.speed_rad_s(),
+        }
+    }
+
+    /// Advances the drive by `dt` with `speed_command` and the pump's load torque held.
+    pub fn step(&mut self, dt: f64, substeps: usize, speed_command_rad_s: f64, load_torque_nm: f64) -> DriveOutput {
+        match self {
+            Drive::Dq(d) => d.step(dt, substeps, speed_command_rad_s, load_torque_nm),
+            Drive::Reduced(d) => d.step(dt, speed_command_rad_s, load_torque_nm),
+        }
+    }
+
+    pub fn energy(&self) -> &DriveEnergy {
+        match self {
+            Drive::Dq(d) => &d.energy,
+            Drive::Reduced(d) => &d.energy,
+        }
+    }
+}

@@ -1,0 +1,77 @@
+//! Motor data from `resources/motor/` (thesis Table 5.2, Annex B).
+
+use super::losses::LossTables;
+use crate::ModelError;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct IfocParams {
+    pub magnetizing_current_rms_a: f64,
+    pub speed_kp_nm_per_rad_s: f64,
+    pub speed_ki_nm_per_rad: f64,
+    pub current_bandwidth_rad_s: f64,
+    pub torque_limit_nm: f64,
+    pub voltage_limit_v: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReducedParams {
+    pub natural_frequency_rad_s: f64,
+    pub damping_ratio: f64,
+}
+
+/// The induction-motor file `induction_motor.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MotorFile {
+    pub rated_power_w: f64,
+    pub rated_voltage_v: f64,
+    pub rated_frequency_hz: f64,
+    pub pole_pairs: u32,
+    pub stator_resistance_ohm: f64,
+    pub stator_leakage_reactance_ohm: f64,
+    pub rotor_resistance_ohm: f64,
+    pub rotor_leakage_reactance_ohm: f64,
+    pub magnetizing_reactance_ohm: f64,
+    pub core_loss_resistance_ohm: f64,
+    pub rotor_inertia_kg_m2: f64,
+    pub friction_torque_nm: f64,
+    pub windage_coefficient_nm_s_rad: f64,
+    pub ifoc: IfocParams,
+    pub reduced: ReducedParams,
+}
+
+/// Everything a drive model needs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MotorParams {
+    pub machine: MotorFile,
+    pub losses: LossTables,
+    /// shaft inertia added by the pump units, kg·m²
+    pub load_inertia_kg_m2: f64,
+    /// filter the speed command like the inverter's ramp generator (the 2nd-order response of
+    /// §7.1), so the dq model sees the command the bench drive saw
+    pub speed_reference_filter: bool,
+}
+
+impl MotorParams {
+    pub fn load(motor_dir: &Path) -> Result<Self, ModelError> {
+        let path = motor_dir.join("induction_motor.toml");
+        let text = std::fs::read_to_string(&path).map_err(|source| ModelError::Io { path: path.clone(), source })?;
+        let machine: MotorFile = toml::from_str(&text).map_err(|e| ModelError::parse(&path, e))?;
+        Ok(MotorParams { machine, losses: LossTables::load(motor_dir)?, load_inertia_kg_m2: 0.0, speed_reference_filter: true })
+    }
+
+    pub fn base_omega(&self) -> f64 {
+        2.0 * std::f64::consts::PI * self.machine.rated_frequency_hz
+    }
+
+    pub fn inertia(&self) -> f64 {
+        self.machine.rotor_inertia_kg_m2 + self.load_inertia_kg_m2
+    }
+
+    /// Friction and windage torque (Annex B §5 Pfw), smooth through zero speed.
+    pub fn friction_windage_torque(&self, omega: f64) -> f64 {
+        let m = &self.machine;
+        (m.friction_torque_nm * (omega / 0.5).tanh()) + m.windage_coefficient_nm_s_rad * omega
+    }
+}
