@@ -16,7 +16,9 @@ pub struct SurfaceKinematics {
 
 impl SurfaceKinematics {
     pub fn rod_reference(&self, deflection_command_rad: f64) -> f64 {
-        self.neutral_position_m + self.lever_arm_m * deflection_command_rad.clamp(self.min_deflection_rad, self.max_deflection_rad)
+        self.neutral_position_m
+            + self.lever_arm_m
+                * deflection_command_rad.clamp(self.min_deflection_rad, self.max_deflection_rad)
     }
 
     pub fn deflection(&self, rod_position_m: f64) -> f64 {

@@ -100,9 +100,14 @@ pub struct UnitsFile {
 }
 
 /// Parses a TOML text into `T`, naming the file, line and field on error.
-pub fn parse_toml<T: serde::de::DeserializeOwned>(path: &Path, text: &str) -> Result<T, ModelError> {
+pub fn parse_toml<T: serde::de::DeserializeOwned>(
+    path: &Path,
+    text: &str,
+) -> Result<T, ModelError> {
     toml::from_str(text).map_err(|e| {
-        let line = e.span().map(|s| text[..s.start.min(text.len())].lines().count().max(1));
+        let line = e
+            .span()
+            .map(|s| text[..s.start.min(text.len())].lines().count().max(1));
         let msg = e.message().to_string();
         match line {
             Some(l) => ModelError::parse(path, format!("line {l}: {msg}")),
@@ -112,7 +117,10 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(path: &Path, text: &str) -> Re
 }
 
 pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, ModelError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io { path: path.to_owned(), source })?;
+    let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
+        path: path.to_owned(),
+        source,
+    })?;
     parse_toml(path, &text)
 }
 
@@ -134,10 +142,16 @@ impl VsdehaConfig {
             ("cylinder.stroke_m", self.cylinder.stroke_m),
             ("cylinder.mass_kg", self.cylinder.mass_kg),
             ("cylinder.dead_volume_m3", self.cylinder.dead_volume_m3),
-            ("pump.unit_outlet_volume_m3", self.pump.unit_outlet_volume_m3),
+            (
+                "pump.unit_outlet_volume_m3",
+                self.pump.unit_outlet_volume_m3,
+            ),
             ("pump.supply_volume_m3", self.pump.supply_volume_m3),
             ("control.sample_period_s", self.control.sample_period_s),
-            ("control.flow_gain_m2_s", self.control.position.flow_gain_m2_s),
+            (
+                "control.flow_gain_m2_s",
+                self.control.position.flow_gain_m2_s,
+            ),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
@@ -145,7 +159,10 @@ impl VsdehaConfig {
             }
         }
         if self.step_s > 1e-3 {
-            return Err(format!("field 'step_s' = {} s is too coarse for the valve dynamics (at most 1e-3 s)", self.step_s));
+            return Err(format!(
+                "field 'step_s' = {} s is too coarse for the valve dynamics (at most 1e-3 s)",
+                self.step_s
+            ));
         }
         if self.pump.units.is_empty() || self.pump.units.len() > 5 {
             return Err("field 'pump.units' must list 1 to 5 units".into());

@@ -55,7 +55,11 @@ impl EnergyLedger {
 
     /// All losses after the shaft that are computed element by element.
     pub fn hydraulic_losses_j(&self) -> f64 {
-        self.pump_valve_loss_j + self.check_valve_loss_j + self.manifold_loss_j + self.relief_and_leakage_loss_j + self.return_line_exchange_j
+        self.pump_valve_loss_j
+            + self.check_valve_loss_j
+            + self.manifold_loss_j
+            + self.relief_and_leakage_loss_j
+            + self.return_line_exchange_j
     }
 
     /// electrical − (mechanical output + losses + stored changes), J.
@@ -86,6 +90,8 @@ impl EnergyLedger {
     /// Residual of the hydraulic stage alone, DHP output against what it became, J.
     pub fn hydraulic_residual_j(&self) -> f64 {
         self.dhp_hydraulic_j
-            - (self.hydraulic_losses_j() + self.compression_stored_change_j + self.cylinder_hydraulic_j)
+            - (self.hydraulic_losses_j()
+                + self.compression_stored_change_j
+                + self.cylinder_hydraulic_j)
     }
 }

@@ -4,7 +4,10 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
     #[error("{path}: cannot read: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: {message}")]
     Parse { path: PathBuf, message: String },
     #[error("{0}")]
@@ -13,6 +16,9 @@ pub enum ModelError {
 
 impl ModelError {
     pub fn parse(path: impl Into<PathBuf>, message: impl std::fmt::Display) -> Self {
-        ModelError::Parse { path: path.into(), message: message.to_string() }
+        ModelError::Parse {
+            path: path.into(),
+            message: message.to_string(),
+        }
     }
 }

@@ -5,6 +5,7 @@
 //! [`actuator::Actuator`] as an FMI 2.0 co-simulation unit. All quantities are SI.
 
 pub mod actuator;
+pub mod bench;
 pub mod config;
 pub mod control;
 pub mod energy;

@@ -75,6 +75,8 @@ pub struct VsdehaState {
     pub energy: EnergyLedger,
     pub initial_stored_j: (f64, f64),
     pub newton_iterations_max: u32,
+    pub newton_iterations_total: u64,
+    pub steps_total: u64,
 }
 
 /// The actuator: fixed data plus state.
@@ -104,17 +106,23 @@ impl VsdehaData {
             .units
             .iter()
             .map(|name| {
-                file.units
-                    .get(name)
-                    .copied()
-                    .ok_or_else(|| ModelError::parse(&units_path, format!("no unit named '{name}' (config pump.units)")))
+                file.units.get(name).cloned().ok_or_else(|| {
+                    ModelError::parse(
+                        &units_path,
+                        format!("no unit named '{name}' (config pump.units)"),
+                    )
+                })
             })
             .collect::<Result<Vec<_>, _>>()?;
         let maps = PumpMaps::read_csv(&resources.join(&config.pump.maps_dir))?;
         let mut motor = MotorParams::load(&resources.join(&config.motor.dir))?;
         motor.load_inertia_kg_m2 = config.pump.inertia_kg_m2;
         motor.speed_reference_filter = config.motor.speed_reference_filter;
-        Ok(VsdehaData { units, maps: Arc::new(maps), motor })
+        Ok(VsdehaData {
+            units,
+            maps: Arc::new(maps),
+            motor,
+        })
     }
 }
 
@@ -137,6 +145,28 @@ enum Element {
 }
 
 impl Vsdeha {
+    /// Builds an actuator at rest at `initial_position_m`, every line at return pressure but the
+    /// side that carries `initial_force_n` (positive: the extend side), so the locked cylinder
+    /// starts in equilibrium with its load.
+    pub fn new_loaded(
+        config: VsdehaConfig,
+        data: &VsdehaData,
+        initial_position_m: f64,
+        initial_force_n: f64,
+    ) -> Self {
+        let mut v = Self::new(config, data, initial_position_m);
+        let (p_t, c) = (v.config.return_pressure_pa, v.config.cylinder);
+        if initial_force_n >= 0.0 {
+            v.state.extend_pressure_pa =
+                (initial_force_n + p_t * c.area_retract_m2) / c.area_extend_m2;
+        } else {
+            v.state.retract_pressure_pa =
+                (p_t * c.area_extend_m2 - initial_force_n) / c.area_retract_m2;
+        }
+        v.state.initial_stored_j = (v.compression_energy(), 0.0);
+        v
+    }
+
     /// Builds an actuator at rest at `initial_position_m`, every line at return pressure.
     pub fn new(config: VsdehaConfig, data: &VsdehaData, initial_position_m: f64) -> Self {
         let n = data.units.len();
@@ -171,8 +201,16 @@ impl Vsdeha {
             energy: EnergyLedger::default(),
             initial_stored_j: (0.0, 0.0),
             newton_iterations_max: 0,
+            newton_iterations_total: 0,
+            steps_total: 0,
         };
-        let mut v = Vsdeha { config, units: data.units.clone(), maps: data.maps.clone(), motor: data.motor.clone(), state };
+        let mut v = Vsdeha {
+            config,
+            units: data.units.clone(),
+            maps: data.maps.clone(),
+            motor: data.motor.clone(),
+            state,
+        };
         v.state.initial_stored_j = (v.compression_energy(), 0.0);
         v
     }
@@ -196,7 +234,10 @@ impl Vsdeha {
 
     /// External load force on the rod, N, and its gradient with position.
     fn load_force(input: &RodInput, x: f64) -> (f64, f64) {
-        (input.external_force_n + input.load_stiffness_n_m * x, input.load_stiffness_n_m)
+        (
+            input.external_force_n + input.load_stiffness_n_m * x,
+            input.load_stiffness_n_m,
+        )
     }
 
     /// Runs the control chain of Figure 5.8 once.
@@ -204,28 +245,62 @@ impl Vsdeha {
         let cfg = &self.config;
         let s = &mut self.state;
         let t = s.time_s;
-        let demand: FlowDemand = s.controller.step(&cfg.control.position, cfg.control.sample_period_s, input.position_reference_m, s.position_m);
+        let demand: FlowDemand = s.controller.step(
+            &cfg.control.position,
+            cfg.control.sample_period_s,
+            input.position_reference_m,
+            s.position_m,
+        );
         s.demand = (demand.flow_m3_s, demand.locked);
         let system_pressure = s.extend_pressure_pa.max(s.retract_pressure_pa);
         let idle = cfg.pump.idle_speed_rad_s;
-        let pump = pump_unit_selector::select(&self.maps, &self.units, system_pressure, demand.flow_m3_s, idle);
-        let wanted_direction = if pump.combination == 0 { Direction::Hold } else { Direction::from_flow(demand.flow_m3_s) };
-        let (direction, combination) = s.selector.step(t, cfg.control.min_valve_change_interval_s, wanted_direction, pump.combination);
+        let pump = pump_unit_selector::select(
+            &self.maps,
+            &self.units,
+            system_pressure,
+            demand.flow_m3_s,
+            idle,
+        );
+        let wanted_direction = if pump.combination == 0 {
+            Direction::Hold
+        } else {
+            Direction::from_flow(demand.flow_m3_s)
+        };
+        let (direction, combination) = s.selector.step(
+            t,
+            cfg.control.min_valve_change_interval_s,
+            wanted_direction,
+            pump.combination,
+        );
         // assistive-load block; the locker resets it
-        let external_load = s.extend_pressure_pa * cfg.cylinder.area_extend_m2 - s.retract_pressure_pa * cfg.cylinder.area_retract_m2;
-        s.assistive = cfg.control.assistive_load_enabled && !demand.locked && assistive_load::is_assistive(external_load, demand.flow_m3_s);
+        let external_load = s.extend_pressure_pa * cfg.cylinder.area_extend_m2
+            - s.retract_pressure_pa * cfg.cylinder.area_retract_m2;
+        s.assistive = cfg.control.assistive_load_enabled
+            && !demand.locked
+            && assistive_load::is_assistive(external_load, demand.flow_m3_s);
         let manifold = ManifoldCommand::for_direction(direction, s.assistive).as_array();
-        s.manifold_command.copy_from_slice(s.manifold_delay.step(t, &manifold));
-        let units: Vec<bool> = (0..self.units.len()).map(|k| combination as usize & (1 << k) != 0).collect();
+        s.manifold_command
+            .copy_from_slice(s.manifold_delay.step(t, &manifold));
+        let units: Vec<bool> = (0..self.units.len())
+            .map(|k| combination as usize & (1 << k) != 0)
+            .collect();
         let delayed = s.pump_delay.step(t, &units);
-        s.active_units = delayed.iter().enumerate().fold(0u8, |m, (k, &on)| if on { m | (1 << k) } else { m });
+        s.active_units = delayed
+            .iter()
+            .enumerate()
+            .fold(0u8, |m, (k, &on)| if on { m | (1 << k) } else { m });
         // motor speed for the accepted combination (the speed map's value at this demand)
         s.speed_command_rad_s = if combination == 0 {
             idle
         } else {
-            let q = demand.flow_m3_s.abs().min(*self.maps.flows_m3_s.last().unwrap_or(&0.0));
-            combination_speed(&self.units, combination as usize, q, system_pressure)
-                .clamp(self.maps.spec.min_speed_rad_s, self.maps.spec.max_speed_rad_s)
+            let q = demand
+                .flow_m3_s
+                .abs()
+                .min(*self.maps.flows_m3_s.last().unwrap_or(&0.0));
+            combination_speed(&self.units, combination as usize, q, system_pressure).clamp(
+                self.maps.spec.min_speed_rad_s,
+                self.maps.spec.max_speed_rad_s,
+            )
         };
     }
 
@@ -240,26 +315,130 @@ impl Vsdeha {
         let tank = Port::Boundary;
         for k in 0..n {
             let u = Port::Node(k);
-            f(u, tank, p.units[k], p_t, s.pump_valves[k].flow(rho, p.units[k] - p_t), Element::PumpValve);
-            f(u, supply, p.units[k], p.supply, self.config.unit_check_valve.flow(p.units[k] - p.supply), Element::UnitCheck);
+            f(
+                u,
+                tank,
+                p.units[k],
+                p_t,
+                s.pump_valves[k].flow(rho, p.units[k] - p_t),
+                Element::PumpValve,
+            );
+            f(
+                u,
+                supply,
+                p.units[k],
+                p.supply,
+                self.config.unit_check_valve.flow(p.units[k] - p.supply),
+                Element::UnitCheck,
+            );
         }
-        f(supply, tank, p.supply, p_t, self.config.supply_relief.flow(p.supply - p_t), Element::ReliefOrLeak);
+        f(
+            supply,
+            tank,
+            p.supply,
+            p_t,
+            self.config.supply_relief.flow(p.supply - p_t),
+            Element::ReliefOrLeak,
+        );
         let mv = &s.manifold_valves;
         let npath = m.valves_per_path;
         let valve = |i: usize, dp: f64| turbulent(npath * mv[i].k_now(rho, dp >= 0.0), dp);
-        f(supply, ext, p.supply, p.ext, valve(SUPPLY_EXT, p.supply - p.ext), Element::Manifold);
-        f(supply, ret, p.supply, p.ret, valve(SUPPLY_RET, p.supply - p.ret), Element::Manifold);
-        f(ext, tank, p.ext, p_t, valve(RETURN_EXT, p.ext - p_t), Element::Manifold);
-        f(ret, tank, p.ret, p_t, valve(RETURN_RET, p.ret - p_t), Element::Manifold);
-        let brake = |i: usize, dp: f64| orifice_then_throttle(npath * mv[i].k_now(rho, dp >= 0.0), m.brake_throttle_m5_ns, dp);
-        f(ext, tank, p.ext, p_t, brake(BRAKE_EXT, p.ext - p_t), Element::Manifold);
-        f(ret, tank, p.ret, p_t, brake(BRAKE_RET, p.ret - p_t), Element::Manifold);
-        f(tank, ext, p_t, p.ext, m.anti_cavitation.flow(p_t - p.ext), Element::ReliefOrLeak);
-        f(tank, ret, p_t, p.ret, m.anti_cavitation.flow(p_t - p.ret), Element::ReliefOrLeak);
-        f(ext, tank, p.ext, p_t, m.chamber_relief.flow(p.ext - p_t), Element::ReliefOrLeak);
-        f(ret, tank, p.ret, p_t, m.chamber_relief.flow(p.ret - p_t), Element::ReliefOrLeak);
+        f(
+            supply,
+            ext,
+            p.supply,
+            p.ext,
+            valve(SUPPLY_EXT, p.supply - p.ext),
+            Element::Manifold,
+        );
+        f(
+            supply,
+            ret,
+            p.supply,
+            p.ret,
+            valve(SUPPLY_RET, p.supply - p.ret),
+            Element::Manifold,
+        );
+        f(
+            ext,
+            tank,
+            p.ext,
+            p_t,
+            valve(RETURN_EXT, p.ext - p_t),
+            Element::Manifold,
+        );
+        f(
+            ret,
+            tank,
+            p.ret,
+            p_t,
+            valve(RETURN_RET, p.ret - p_t),
+            Element::Manifold,
+        );
+        let brake = |i: usize, dp: f64| {
+            orifice_then_throttle(
+                npath * mv[i].k_now(rho, dp >= 0.0),
+                m.brake_throttle_m5_ns,
+                dp,
+            )
+        };
+        f(
+            ext,
+            tank,
+            p.ext,
+            p_t,
+            brake(BRAKE_EXT, p.ext - p_t),
+            Element::Manifold,
+        );
+        f(
+            ret,
+            tank,
+            p.ret,
+            p_t,
+            brake(BRAKE_RET, p.ret - p_t),
+            Element::Manifold,
+        );
+        f(
+            tank,
+            ext,
+            p_t,
+            p.ext,
+            m.anti_cavitation.flow(p_t - p.ext),
+            Element::ReliefOrLeak,
+        );
+        f(
+            tank,
+            ret,
+            p_t,
+            p.ret,
+            m.anti_cavitation.flow(p_t - p.ret),
+            Element::ReliefOrLeak,
+        );
+        f(
+            ext,
+            tank,
+            p.ext,
+            p_t,
+            m.chamber_relief.flow(p.ext - p_t),
+            Element::ReliefOrLeak,
+        );
+        f(
+            ret,
+            tank,
+            p.ret,
+            p_t,
+            m.chamber_relief.flow(p.ret - p_t),
+            Element::ReliefOrLeak,
+        );
         let k_leak = self.config.cylinder.leakage_m5_ns;
-        f(ext, ret, p.ext, p.ret, crate::hydraulics::flow::laminar(k_leak, p.ext - p.ret), Element::ReliefOrLeak);
+        f(
+            ext,
+            ret,
+            p.ext,
+            p.ret,
+            crate::hydraulics::flow::laminar(k_leak, p.ext - p.ret),
+            Element::ReliefOrLeak,
+        );
     }
 
     /// Implicit hydraulic–mechanical step at shaft speed `omega`.
@@ -298,13 +477,19 @@ impl Vsdeha {
         unit_scale[i_v] = 0.1;
         let mut eq_scale = Vector::from_element(1.0e-4);
         eq_scale[i_v] = 1.0e4;
-        let mut tolerance = Vector::from_element(10.0);
-        tolerance[i_v] = 1.0e-8;
+        let mut tolerance = Vector::from_element(100.0);
+        tolerance[i_v] = 1.0e-6;
         let friction = self.config.friction;
         let this = &*self;
         let assemble = |y: &Vector, asm: &mut Assembly| {
-            let units_p: [f64; MAX_UNKNOWNS] = std::array::from_fn(|k| if k < n { y[k] } else { 0.0 });
-            let nodes = Nodes { units: &units_p[..n], supply: y[i_s], ext: y[i_e], ret: y[i_r] };
+            let units_p: [f64; MAX_UNKNOWNS] =
+                std::array::from_fn(|k| if k < n { y[k] } else { 0.0 });
+            let nodes = Nodes {
+                units: &units_p[..n],
+                supply: y[i_s],
+                ext: y[i_e],
+                ret: y[i_r],
+            };
             for i in 0..(n + 3) {
                 asm.capacitance(i, caps[i], dt, y[i], old[i]);
             }
@@ -325,7 +510,11 @@ impl Vsdeha {
             let fr = s0.friction.evaluate(&friction, dt, v);
             let m = cyl.mass_kg;
             asm.residual[i_v] = m * (v - old[i_v]) / dt
-                - (y[i_e] * cyl.area_extend_m2 - y[i_r] * cyl.area_retract_m2 - fr.force_n - f_load + f_stop);
+                - (y[i_e] * cyl.area_extend_m2
+                    - y[i_r] * cyl.area_retract_m2
+                    - fr.force_n
+                    - f_load
+                    + f_stop);
             asm.jacobian[(i_v, i_v)] = m / dt + fr.dforce_dv + k_load * dt - k_stop * dt;
             asm.jacobian[(i_v, i_e)] = -cyl.area_extend_m2;
             asm.jacobian[(i_v, i_r)] = cyl.area_retract_m2;
@@ -338,6 +527,8 @@ impl Vsdeha {
         let v = y[i_v];
         let s = &mut self.state;
         s.newton_iterations_max = s.newton_iterations_max.max(iterations as u32);
+        s.newton_iterations_total += iterations as u64;
+        s.steps_total += 1;
         for k in 0..n {
             s.unit_pressure_pa[k] = y[k];
         }
@@ -358,8 +549,19 @@ impl Vsdeha {
         let p_t = self.config.return_pressure_pa;
         let p_s = self.config.pump.suction_pressure_pa;
         let cyl = self.config.cylinder;
-        let units_p = self.state.unit_pressure_pa.clone();
-        let nodes = Nodes { units: &units_p, supply: self.state.supply_pressure_pa, ext: self.state.extend_pressure_pa, ret: self.state.retract_pressure_pa };
+        let units_p: [f64; MAX_UNKNOWNS] = std::array::from_fn(|k| {
+            if k < n {
+                self.state.unit_pressure_pa[k]
+            } else {
+                0.0
+            }
+        });
+        let nodes = Nodes {
+            units: &units_p[..n],
+            supply: self.state.supply_pressure_pa,
+            ext: self.state.extend_pressure_pa,
+            ret: self.state.retract_pressure_pa,
+        };
         let mut dhp = 0.0;
         let mut torque = 0.0;
         let mut suction_draw = 0.0;
@@ -397,7 +599,10 @@ impl Vsdeha {
         e.manifold_loss_j += losses[2] * dt;
         e.relief_and_leakage_loss_j += losses[3] * dt;
         e.return_line_exchange_j += (to_tank - suction_draw) * dt;
-        e.cylinder_hydraulic_j += (s.extend_pressure_pa * cyl.area_extend_m2 - s.retract_pressure_pa * cyl.area_retract_m2) * v * dt;
+        e.cylinder_hydraulic_j += (s.extend_pressure_pa * cyl.area_extend_m2
+            - s.retract_pressure_pa * cyl.area_retract_m2)
+            * v
+            * dt;
         let [f_fric, f_load, f_stop] = forces;
         e.friction_loss_j += f_fric * v * dt;
         e.cylinder_mechanical_j += f_load * v * dt;
@@ -425,7 +630,12 @@ impl Vsdeha {
             valve.step(dt, s.active_units & (1 << k) != 0);
         }
         let load_torque = s.pump_torque_nm;
-        let out = s.drive.step(dt, self.config.motor.substeps, s.speed_command_rad_s, load_torque);
+        let out = s.drive.step(
+            dt,
+            self.config.motor.substeps,
+            s.speed_command_rad_s,
+            load_torque,
+        );
         s.electrical_power_w = out.electrical_power_w;
         let omega = out.speed_rad_s;
         let forces = self.solve_hydraulics(dt, omega, input);
@@ -440,7 +650,11 @@ impl Vsdeha {
         let h = self.config.step_s;
         let ratio = dt / h;
         let whole = ratio.round();
-        let (n, rest) = if (ratio - whole).abs() < 1e-9 { (whole as usize, 0.0) } else { (ratio.floor() as usize, dt - ratio.floor() * h) };
+        let (n, rest) = if (ratio - whole).abs() < 1e-9 {
+            (whole as usize, 0.0)
+        } else {
+            (ratio.floor() as usize, dt - ratio.floor() * h)
+        };
         for _ in 0..n {
             self.internal_step(h, input);
         }
@@ -468,5 +682,88 @@ impl Vsdeha {
 
     pub fn units_active_iter(&self) -> impl Iterator<Item = usize> + '_ {
         combination_units(self.state.active_units as usize, self.n_units())
+    }
+}
+
+impl Vsdeha {
+    /// Names of the signals [`Vsdeha::signal_values`] gives, each with its SI unit.
+    pub fn signal_names(&self) -> Vec<String> {
+        let mut v: Vec<String> = [
+            "time_s",
+            "position_m",
+            "velocity_m_s",
+            "pressure_extend_pa",
+            "pressure_retract_pa",
+            "pressure_supply_pa",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        for k in 0..self.n_units() {
+            v.push(format!("pressure_unit{}_pa", k + 1));
+        }
+        for k in 0..self.n_units() {
+            v.push(format!("flow_unit{}_m3_s", k + 1));
+        }
+        for s in [
+            "speed_rad_s",
+            "speed_command_rad_s",
+            "active_units",
+            "flow_demand_m3_s",
+            "locked",
+            "assistive_load",
+            "valve_supply_extend",
+            "valve_supply_retract",
+            "valve_return_extend",
+            "valve_return_retract",
+            "valve_brake_extend",
+            "valve_brake_retract",
+            "pump_torque_nm",
+            "electrical_power_w",
+            "energy_electrical_j",
+            "energy_shaft_j",
+            "energy_dhp_hydraulic_j",
+            "energy_cylinder_hydraulic_j",
+            "energy_cylinder_mechanical_j",
+        ] {
+            v.push(s.to_string());
+        }
+        v
+    }
+
+    /// Present values of the signals named by [`Vsdeha::signal_names`].
+    pub fn signal_values(&self, out: &mut Vec<f64>) {
+        let s = &self.state;
+        out.extend_from_slice(&[
+            s.time_s,
+            s.position_m,
+            s.velocity_m_s,
+            s.extend_pressure_pa,
+            s.retract_pressure_pa,
+            s.supply_pressure_pa,
+        ]);
+        out.extend_from_slice(&s.unit_pressure_pa);
+        out.extend_from_slice(&s.unit_flow_m3_s);
+        out.extend_from_slice(&[
+            self.speed_rad_s(),
+            s.speed_command_rad_s,
+            s.active_units as f64,
+            s.demand.0,
+            s.demand.1 as u8 as f64,
+            s.assistive as u8 as f64,
+        ]);
+        for v in &s.manifold_valves {
+            out.push(v.opening());
+        }
+        let e = &s.energy;
+        out.extend_from_slice(&[
+            s.pump_torque_nm,
+            s.electrical_power_w,
+            e.electrical_j(),
+            e.shaft_j(),
+            e.dhp_hydraulic_j,
+            e.cylinder_hydraulic_j,
+            e.cylinder_mechanical_j,
+        ]);
     }
 }

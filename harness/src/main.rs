@@ -1,1 +1,63 @@
-fn main() {}
+//! `vsdeha`: run bench scenarios, regenerate pump curves and maps, package the FMUs.
+
+mod bench;
+mod pumps;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "vsdeha",
+    version,
+    about = "VSDEHA actuator model: bench scenarios, pump maps, FMU packaging"
+)]
+struct Cli {
+    /// resources directory (default: the repository's resources/)
+    #[arg(long, global = true)]
+    resources: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a bench scenario file and write timeseries.csv and summary.json
+    Bench(bench::BenchArgs),
+    /// Reconstruct the pump-unit curves from Tables 6.3–6.6 and regenerate the maps
+    Pumps(pumps::PumpsArgs),
+}
+
+/// The repository's resources directory, found from the executable or the working directory.
+pub fn default_resources() -> PathBuf {
+    let candidates = [
+        std::env::current_dir().ok().map(|d| d.join("resources")),
+        Some(
+            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join("..")
+                .join("resources"),
+        ),
+    ];
+    candidates
+        .into_iter()
+        .flatten()
+        .find(|p| p.join("vsdeha").is_dir())
+        .unwrap_or_else(|| PathBuf::from("resources"))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let resources = cli.resources.unwrap_or_else(default_resources);
+    let result = match cli.command {
+        Command::Bench(a) => bench::run(&resources, a),
+        Command::Pumps(a) => pumps::run(&resources, a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("vsdeha: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

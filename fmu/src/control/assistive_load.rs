@@ -20,13 +20,28 @@ struct Tri {
 
 impl Tri {
     const fn new(a: f64, b: f64, c: f64) -> Self {
-        Tri { a, b, c, shoulder: 0 }
+        Tri {
+            a,
+            b,
+            c,
+            shoulder: 0,
+        }
     }
     const fn left(a: f64, b: f64, c: f64) -> Self {
-        Tri { a, b, c, shoulder: -1 }
+        Tri {
+            a,
+            b,
+            c,
+            shoulder: -1,
+        }
     }
     const fn right(a: f64, b: f64, c: f64) -> Self {
-        Tri { a, b, c, shoulder: 1 }
+        Tri {
+            a,
+            b,
+            c,
+            shoulder: 1,
+        }
     }
     fn mu(&self, x: f64) -> f64 {
         if (self.shoulder < 0 && x <= self.b) || (self.shoulder > 0 && x >= self.b) {
@@ -119,22 +134,32 @@ fn output_mu(o: Output, y: f64) -> f64 {
 
 /// Threshold above which the load counts as assistive (§5.5.4).
 pub const THRESHOLD: f64 = 0.6;
-const SAMPLES: usize = 201;
+const SAMPLES: usize = 101;
 
 /// Crisp FIS output in [0, 1] for an external load (N) and direction signal (cm³/min).
 pub fn infer(external_load_n: f64, direction_cm3_min: f64) -> f64 {
-    let strengths: Vec<(f64, Output)> = RULES
-        .iter()
-        .map(|&(l, d, o)| (LOAD[l].mu(external_load_n).min(DIRECTION[d].mu(direction_cm3_min)), o))
-        .filter(|(w, _)| *w > 0.0)
-        .collect();
-    if strengths.is_empty() {
+    // firing strength per consequent; rules with the same consequent are summed after clipping
+    let load: [f64; 5] = std::array::from_fn(|i| LOAD[i].mu(external_load_n));
+    let dir: [f64; 3] = std::array::from_fn(|i| DIRECTION[i].mu(direction_cm3_min));
+    let mut strengths = [(0.0, Output::Off); 15];
+    let mut n = 0;
+    for &(l, d, o) in &RULES {
+        let w = load[l].min(dir[d]);
+        if w > 0.0 {
+            strengths[n] = (w, o);
+            n += 1;
+        }
+    }
+    if n == 0 {
         return 0.0;
     }
     let (mut num, mut den) = (0.0, 0.0);
     for k in 0..SAMPLES {
         let y = k as f64 / (SAMPLES - 1) as f64;
-        let mu: f64 = strengths.iter().map(|&(w, o)| output_mu(o, y).min(w)).sum();
+        let mu: f64 = strengths[..n]
+            .iter()
+            .map(|&(w, o)| output_mu(o, y).min(w))
+            .sum();
         num += y * mu;
         den += mu;
     }

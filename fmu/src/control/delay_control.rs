@@ -24,7 +24,13 @@ pub struct DelayControl {
 
 impl DelayControl {
     pub fn new(channels: usize, energise_delay_s: f64, deenergise_delay_s: f64) -> Self {
-        DelayControl { energise_delay_s, deenergise_delay_s, input: vec![false; channels], output: vec![false; channels], due_s: vec![None; channels] }
+        DelayControl {
+            energise_delay_s,
+            deenergise_delay_s,
+            input: vec![false; channels],
+            output: vec![false; channels],
+            due_s: vec![None; channels],
+        }
     }
 
     /// Takes the selector's commands at time `t`, returns what goes to the valves.
@@ -62,8 +68,16 @@ mod tests {
     #[test]
     fn reversal_delays_the_opening_valves_only() {
         let mut d = DelayControl::new(2, 0.01, 0.0);
-        assert_eq!(d.step(0.0, &[true, false]), &[true, false], "no commutation: immediate");
-        assert_eq!(d.step(1.0, &[false, true]), &[false, false], "closing now, opening held");
+        assert_eq!(
+            d.step(0.0, &[true, false]),
+            &[true, false],
+            "no commutation: immediate"
+        );
+        assert_eq!(
+            d.step(1.0, &[false, true]),
+            &[false, false],
+            "closing now, opening held"
+        );
         assert_eq!(d.step(1.005, &[false, true]), &[false, false]);
         assert_eq!(d.step(1.01, &[false, true]), &[false, true]);
     }

@@ -29,15 +29,29 @@ pub struct FlowDemand {
 }
 
 impl PositionController {
-    pub fn step(&mut self, p: &PositionControllerParams, dt: f64, reference_m: f64, position_m: f64) -> FlowDemand {
+    pub fn step(
+        &mut self,
+        p: &PositionControllerParams,
+        dt: f64,
+        reference_m: f64,
+        position_m: f64,
+    ) -> FlowDemand {
         let error_m = reference_m - position_m;
         // locker: inside the tolerance no flow, integrator reset
         if error_m.abs() <= p.locker_tolerance_m {
             self.integral_m_s = 0.0;
-            return FlowDemand { flow_m3_s: 0.0, locked: true, error_m };
+            return FlowDemand {
+                flow_m3_s: 0.0,
+                locked: true,
+                error_m,
+            };
         }
         self.integral_m_s += error_m * dt;
         let u = p.kp * error_m + p.ki_per_s * self.integral_m_s;
-        FlowDemand { flow_m3_s: p.flow_gain_m2_s * u, locked: false, error_m }
+        FlowDemand {
+            flow_m3_s: p.flow_gain_m2_s * u,
+            locked: false,
+            error_m,
+        }
     }
 }

@@ -21,7 +21,14 @@ pub struct ManifoldCommand {
 
 impl ManifoldCommand {
     pub fn as_array(&self) -> [bool; 6] {
-        [self.supply_extend, self.supply_retract, self.return_extend, self.return_retract, self.brake_extend, self.brake_retract]
+        [
+            self.supply_extend,
+            self.supply_retract,
+            self.return_extend,
+            self.return_retract,
+            self.brake_extend,
+            self.brake_retract,
+        ]
     }
 
     pub fn from_array(a: [bool; 6]) -> Self {
@@ -64,10 +71,22 @@ pub struct ValveSelector {
 
 impl ValveSelector {
     /// Accepts (direction, combination) if dT_min has passed since the last change.
-    pub fn step(&mut self, t: f64, dt_min_s: f64, direction: Direction, combination: u8) -> (Direction, u8) {
-        let (direction, combination) = if direction == Direction::Hold || combination == 0 { (Direction::Hold, 0) } else { (direction, combination) };
+    pub fn step(
+        &mut self,
+        t: f64,
+        dt_min_s: f64,
+        direction: Direction,
+        combination: u8,
+    ) -> (Direction, u8) {
+        let (direction, combination) = if direction == Direction::Hold || combination == 0 {
+            (Direction::Hold, 0)
+        } else {
+            (direction, combination)
+        };
         if (direction, combination) != (self.direction, self.combination) {
-            let allowed = self.last_change_s.is_none_or(|t0| t - t0 >= dt_min_s - 1e-12);
+            let allowed = self
+                .last_change_s
+                .is_none_or(|t0| t - t0 >= dt_min_s - 1e-12);
             if allowed {
                 self.direction = direction;
                 self.combination = combination;

@@ -28,7 +28,10 @@ impl CheckValve {
         // opening x = over/range ramps in; q = x·k·√dp (rounded)
         let x = over / range;
         let f = turbulent(self.k_orifice, dp);
-        Flow { q: x * f.q, dq_ddp: x * f.dq_ddp + f.q / range }
+        Flow {
+            q: x * f.q,
+            dq_ddp: x * f.dq_ddp + f.q / range,
+        }
     }
 }
 
@@ -38,7 +41,11 @@ mod tests {
 
     #[test]
     fn closed_below_cracking_open_above() {
-        let cv = CheckValve { k_orifice: 7.5e-7, cracking_pressure_pa: 2e5, opening_range_pa: 1e5 };
+        let cv = CheckValve {
+            k_orifice: 7.5e-7,
+            cracking_pressure_pa: 2e5,
+            opening_range_pa: 1e5,
+        };
         assert_eq!(cv.flow(1.9e5).q, 0.0);
         assert_eq!(cv.flow(-5e6).q, 0.0, "never backwards");
         let open = cv.flow(1.0e6).q;

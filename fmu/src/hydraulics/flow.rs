@@ -11,7 +11,10 @@ pub struct Flow {
 }
 
 impl Flow {
-    pub const ZERO: Flow = Flow { q: 0.0, dq_ddp: 0.0 };
+    pub const ZERO: Flow = Flow {
+        q: 0.0,
+        dq_ddp: 0.0,
+    };
 }
 
 /// Pressure below which the turbulent orifice law is rounded into a laminar one, so that its
@@ -34,13 +37,16 @@ pub fn turbulent(k: f64, dp: f64) -> Flow {
 
 /// Laminar restriction q = k·Δp (throttle, leakage; k in m⁵/(N·s)).
 pub fn laminar(k: f64, dp: f64) -> Flow {
-    Flow { q: k * dp, dq_ddp: k }
+    Flow {
+        q: k * dp,
+        dq_ddp: k,
+    }
 }
 
 /// An orifice of coefficient `k_orifice` in series with a laminar throttle `k_laminar`
 /// (the brake return path of §6.2.1): Δp = (q/k_o)² + q/k_l solved for q.
 pub fn orifice_then_throttle(k_orifice: f64, k_laminar: f64, dp: f64) -> Flow {
-    if k_orifice <= 0.0 || k_laminar <= 0.0 {
+    if k_orifice <= 1e-18 || k_laminar <= 0.0 {
         return Flow::ZERO;
     }
     let s = dp.signum();
@@ -50,8 +56,11 @@ pub fn orifice_then_throttle(k_orifice: f64, k_laminar: f64, dp: f64) -> Flow {
     let b = 1.0 / k_laminar;
     let root = (b * b + 4.0 * a * d).sqrt();
     let q = 2.0 * d / (b + root);
-    // dq/dd = 1 / (2 a q + b)
-    Flow { q: s * q, dq_ddp: 1.0 / (2.0 * a * q + b) }
+    // dq/dd = 1 / (2 a q + b) = 1 / √(b² + 4 a d)
+    Flow {
+        q: s * q,
+        dq_ddp: 1.0 / root,
+    }
 }
 
 #[cfg(test)]
@@ -72,9 +81,17 @@ mod tests {
         for dp in [-3.0e6_f64, -500.0, 0.0, 10.0, 2.0e3, 4.0e5] {
             let h = 1e-3 * (1.0 + dp.abs() * 1e-4);
             let fd = (turbulent(3e-7, dp + h).q - turbulent(3e-7, dp - h).q) / (2.0 * h);
-            assert!((fd - turbulent(3e-7, dp).dq_ddp).abs() <= 1e-6 * fd.abs().max(1e-12), "dp {dp}");
-            let fd = (orifice_then_throttle(3e-7, 1e-10, dp + h).q - orifice_then_throttle(3e-7, 1e-10, dp - h).q) / (2.0 * h);
-            assert!((fd - orifice_then_throttle(3e-7, 1e-10, dp).dq_ddp).abs() <= 1e-5 * fd.abs(), "dp {dp}");
+            assert!(
+                (fd - turbulent(3e-7, dp).dq_ddp).abs() <= 1e-6 * fd.abs().max(1e-12),
+                "dp {dp}"
+            );
+            let fd = (orifice_then_throttle(3e-7, 1e-10, dp + h).q
+                - orifice_then_throttle(3e-7, 1e-10, dp - h).q)
+                / (2.0 * h);
+            assert!(
+                (fd - orifice_then_throttle(3e-7, 1e-10, dp).dq_ddp).abs() <= 1e-5 * fd.abs(),
+                "dp {dp}"
+            );
         }
     }
 

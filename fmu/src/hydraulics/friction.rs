@@ -21,7 +21,41 @@ pub struct LuGreParams {
     pub negative: LuGreSide,
 }
 
+/// Velocity over which the positive- and negative-side parameters blend (tanh), m/s. Switching
+/// them abruptly at v = 0 would make the force jump with σ0 (5e6 vs 2.5e6 N/m) and leave the
+/// implicit solve no root to converge to; 0.1 mm/s is far below both Stribeck velocities.
+pub const SIDE_BLEND_M_S: f64 = 1.0e-4;
+/// Rounding of |v| at zero velocity, m/s.
+const ABS_EPS_M_S: f64 = 1.0e-7;
+
+impl LuGreSide {
+    fn mix(a: &LuGreSide, b: &LuGreSide, w: f64) -> LuGreSide {
+        let m = |x: f64, y: f64| w * x + (1.0 - w) * y;
+        LuGreSide {
+            coulomb_n: m(a.coulomb_n, b.coulomb_n),
+            static_n: m(a.static_n, b.static_n),
+            stribeck_velocity_m_s: m(a.stribeck_velocity_m_s, b.stribeck_velocity_m_s),
+            sigma0_n_m: m(a.sigma0_n_m, b.sigma0_n_m),
+            sigma1_ns_m: m(a.sigma1_ns_m, b.sigma1_ns_m),
+            sigma2_ns_m: m(a.sigma2_ns_m, b.sigma2_ns_m),
+            alpha: m(a.alpha, b.alpha),
+        }
+    }
+}
+
 impl LuGreParams {
+    /// Parameters at velocity v: the positive side above +SIDE_BLEND, the negative below −.
+    fn blended(&self, v: f64) -> LuGreSide {
+        let w = 0.5 * (1.0 + (v / SIDE_BLEND_M_S).tanh());
+        if w > 1.0 - 1e-12 {
+            self.positive
+        } else if w < 1e-12 {
+            self.negative
+        } else {
+            LuGreSide::mix(&self.positive, &self.negative, w)
+        }
+    }
+
     /// Table 6.10.
     pub fn table_6_10() -> Self {
         LuGreParams {
@@ -64,7 +98,9 @@ impl LuGreParams {
 impl LuGreSide {
     /// σ0·g(v) = Fc + (Fs − Fc)·exp(−(|v|/vs)^α)
     fn stribeck_force(&self, v: f64) -> f64 {
-        self.coulomb_n + (self.static_n - self.coulomb_n) * (-(v.abs() / self.stribeck_velocity_m_s).powf(self.alpha)).exp()
+        self.coulomb_n
+            + (self.static_n - self.coulomb_n)
+                * (-(v.abs() / self.stribeck_velocity_m_s).powf(self.alpha)).exp()
     }
 }
 
@@ -88,16 +124,24 @@ impl LuGre {
     /// `v`, which keeps the bristle stable whatever dt; returns F = σ0 z + σ1 ż + σ2 v.
     pub fn evaluate(&self, params: &LuGreParams, dt: f64, v: f64) -> FrictionEval {
         let f = |v: f64| {
-            let s = params.side(v);
+            let s = params.blended(v);
             let g = s.stribeck_force(v) / s.sigma0_n_m;
-            let z = (self.bristle_m + dt * v) / (1.0 + dt * v.abs() / g);
+            let abs_v = (v * v + ABS_EPS_M_S * ABS_EPS_M_S).sqrt();
+            let z = (self.bristle_m + dt * v) / (1.0 + dt * abs_v / g);
             let zdot = (z - self.bristle_m) / dt;
-            (s.sigma0_n_m * z + s.sigma1_ns_m * zdot + s.sigma2_ns_m * v, z)
+            (
+                s.sigma0_n_m * z + s.sigma1_ns_m * zdot + s.sigma2_ns_m * v,
+                z,
+            )
         };
         let (force, z) = f(v);
-        let h = 1e-7;
+        let h = 1e-8;
         let dforce_dv = (f(v + h).0 - f(v - h).0) / (2.0 * h);
-        FrictionEval { force_n: force, dforce_dv, bristle_m: z }
+        FrictionEval {
+            force_n: force,
+            dforce_dv,
+            bristle_m: z,
+        }
     }
 }
 
@@ -120,7 +164,10 @@ mod tests {
                 force = e.force_n;
             }
             let expect = p.steady_state_force(v);
-            assert!((force - expect).abs() < 1e-3 * expect.abs(), "v {v}: {force} vs {expect}");
+            assert!(
+                (force - expect).abs() < 1e-3 * expect.abs(),
+                "v {v}: {force} vs {expect}"
+            );
         }
         // spot values from Table 6.10: at 0.1 m/s the positive side is ≈ Fc + σ2·v
         let f = p.steady_state_force(0.1);

@@ -19,6 +19,9 @@ pub struct Fluid {
 
 impl Default for Fluid {
     fn default() -> Self {
-        Fluid { density_kg_m3: 870.0, bulk_modulus_pa: 1.5e9 }
+        Fluid {
+            density_kg_m3: 870.0,
+            bulk_modulus_pa: 1.5e9,
+        }
     }
 }

@@ -32,7 +32,11 @@ pub struct Assembly {
 impl Assembly {
     pub fn new(n: usize) -> Self {
         assert!(n <= MAX_UNKNOWNS);
-        Assembly { n, residual: Vector::zeros(), jacobian: Matrix::zeros() }
+        Assembly {
+            n,
+            residual: Vector::zeros(),
+            jacobian: Matrix::zeros(),
+        }
     }
 
     pub fn clear(&mut self) {
@@ -91,7 +95,10 @@ impl Assembly {
 
     /// Scaled 2-norm of the residual.
     pub fn scaled_norm(&self, eq_scale: &Vector) -> f64 {
-        (0..self.n).map(|i| (self.residual[i] / eq_scale[i]).powi(2)).sum::<f64>().sqrt()
+        (0..self.n)
+            .map(|i| (self.residual[i] / eq_scale[i]).powi(2))
+            .sum::<f64>()
+            .sqrt()
     }
 }
 
@@ -123,8 +130,20 @@ pub fn solve(
     let mut norm = asm.scaled_norm(eq_scale);
     for it in 1..=max_iterations {
         let Some(delta) = asm.newton_step_scaled(unknown_scale, eq_scale) else {
-            return Solution { y, iterations: it, converged: false };
+            return Solution {
+                y,
+                iterations: it,
+                converged: false,
+            };
         };
+        // an update already inside the tolerance is accepted as it is: no line search needed
+        if (0..n).all(|i| delta[i].abs() <= tolerance[i]) {
+            return Solution {
+                y: y + delta,
+                iterations: it,
+                converged: true,
+            };
+        }
         let mut lambda = 1.0;
         let mut trial = y + delta;
         for _ in 0..8 {
@@ -145,12 +164,12 @@ pub fn solve(
             norm = asm.scaled_norm(eq_scale);
         }
         y = trial;
-        let small = (0..n).all(|i| (delta[i] * lambda).abs() <= tolerance[i]);
-        if small {
-            return Solution { y, iterations: it, converged: true };
-        }
     }
-    Solution { y, iterations: max_iterations, converged: false }
+    Solution {
+        y,
+        iterations: max_iterations,
+        converged: false,
+    }
 }
 
 impl Assembly {
@@ -179,12 +198,20 @@ mod tests {
         let tol = Vector::from_element(1.0);
         for _ in 0..50 {
             let p_old = p;
-            let sol = solve(1, Vector::from_element(p), &Vector::from_element(1e6), &Vector::from_element(1e-4), &tol, 40, |y, a| {
-                a.capacitance(0, c, dt, y[0], p_old);
-                let f = turbulent(k, p_src - y[0]);
-                // inflow from the boundary depends on p through −dq/dΔp
-                a.source(0, f.q, -f.dq_ddp);
-            });
+            let sol = solve(
+                1,
+                Vector::from_element(p),
+                &Vector::from_element(1e6),
+                &Vector::from_element(1e-4),
+                &tol,
+                40,
+                |y, a| {
+                    a.capacitance(0, c, dt, y[0], p_old);
+                    let f = turbulent(k, p_src - y[0]);
+                    // inflow from the boundary depends on p through −dq/dΔp
+                    a.source(0, f.q, -f.dq_ddp);
+                },
+            );
             p = sol.y[0];
             let _ = one;
         }
@@ -204,6 +231,9 @@ mod tests {
             p[0] += d[0];
             p[1] += d[1];
         }
-        assert!((p[0] - 1e6).abs() < 1e-3 && (p[1] - 2e6).abs() < 1e-3, "{p:?}");
+        assert!(
+            (p[0] - 1e6).abs() < 1e-3 && (p[1] - 2e6).abs() < 1e-3,
+            "{p:?}"
+        );
     }
 }

@@ -21,6 +21,9 @@ impl ReliefValve {
             return Flow::ZERO;
         }
         let gain = self.nominal_flow_m3_s / (Self::OVERRIDE_FRACTION * self.opening_pressure_pa);
-        Flow { q: gain * over, dq_ddp: gain }
+        Flow {
+            q: gain * over,
+            dq_ddp: gain,
+        }
     }
 }

@@ -76,7 +76,11 @@ impl SeatValve {
     pub fn step(&mut self, dt: f64, energise: bool) {
         if energise != self.command {
             self.command = energise;
-            self.pending_s = if energise { self.params.delay_energise_s } else { self.params.delay_deenergise_s };
+            self.pending_s = if energise {
+                self.params.delay_energise_s
+            } else {
+                self.params.delay_deenergise_s
+            };
         }
         if self.delayed != self.command {
             self.pending_s -= dt;
@@ -86,15 +90,32 @@ impl SeatValve {
             }
         }
         let target = if self.delayed { 1.0 } else { 0.0 };
+        if self.spool == target && self.spool_rate == 0.0 {
+            return;
+        }
+        // the spool is cheap: sub-step it at 50 µs whatever the hydraulic step
+        let n = (dt / 5.0e-5).ceil().max(1.0) as usize;
+        let h = dt / n as f64;
+        for _ in 0..n {
+            self.spool_step(h, target);
+        }
+    }
+
+    fn spool_step(&mut self, dt: f64, target: f64) {
         if target > self.spool + 1e-12 {
             self.towards_energised = true;
         } else if target < self.spool - 1e-12 {
             self.towards_energised = false;
         }
-        let w = if self.towards_energised { self.params.omega_energise_rad_s } else { self.params.omega_deenergise_rad_s };
+        let w = if self.towards_energised {
+            self.params.omega_energise_rad_s
+        } else {
+            self.params.omega_deenergise_rad_s
+        };
         let z = self.params.damping_ratio;
         // backward Euler of x'' = ω²(u − x) − 2ζω x', unconditionally stable for any dt
-        let rate = (self.spool_rate + dt * w * w * (target - self.spool)) / (1.0 + 2.0 * z * w * dt + w * w * dt * dt);
+        let rate = (self.spool_rate + dt * w * w * (target - self.spool))
+            / (1.0 + 2.0 * z * w * dt + w * w * dt * dt);
         let mut x = self.spool + dt * rate;
         let mut rate = rate;
         if x >= 1.0 {
@@ -103,6 +124,11 @@ impl SeatValve {
         } else if x <= 0.0 {
             x = 0.0;
             rate = rate.max(0.0);
+        }
+        // settled: snap onto the end, so a resting valve costs nothing
+        if (x - target).abs() < 1e-9 && rate.abs() < 1e-6 {
+            x = target;
+            rate = 0.0;
         }
         self.spool = x;
         self.spool_rate = rate;

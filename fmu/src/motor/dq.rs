@@ -51,7 +51,10 @@ pub struct Machine {
 impl Machine {
     pub fn new(p: &MotorParams) -> Self {
         let m = &p.machine;
-        let x_aq = 1.0 / (1.0 / m.magnetizing_reactance_ohm + 1.0 / m.stator_leakage_reactance_ohm + 1.0 / m.rotor_leakage_reactance_ohm);
+        let x_aq = 1.0
+            / (1.0 / m.magnetizing_reactance_ohm
+                + 1.0 / m.stator_leakage_reactance_ohm
+                + 1.0 / m.rotor_leakage_reactance_ohm);
         Machine {
             omega_b: p.base_omega(),
             r_s: m.stator_resistance_ohm,
@@ -73,26 +76,49 @@ impl Machine {
         let i_dr = (s.psi_dr - psi_md) / self.x_lr;
         // eq. 5.26 with (3/4)·poles = (3/2)·pole pairs, λ = Ψ/ω_b
         let torque_nm = 1.5 * self.pole_pairs / self.omega_b * (s.psi_ds * i_qs - s.psi_qs * i_ds);
-        DqAlgebraic { i_qs, i_ds, i_qr, i_dr, psi_mq, psi_md, torque_nm }
+        DqAlgebraic {
+            i_qs,
+            i_ds,
+            i_qr,
+            i_dr,
+            psi_mq,
+            psi_md,
+            torque_nm,
+        }
     }
 
     /// Magnetic energy ½·(3/2)·Σ λ·i, J.
     pub fn magnetic_energy(&self, s: &DqState) -> f64 {
         let a = self.algebraic(s);
-        0.75 / self.omega_b * (s.psi_qs * a.i_qs + s.psi_ds * a.i_ds + s.psi_qr * a.i_qr + s.psi_dr * a.i_dr)
+        0.75 / self.omega_b
+            * (s.psi_qs * a.i_qs + s.psi_ds * a.i_ds + s.psi_qr * a.i_qr + s.psi_dr * a.i_dr)
     }
 
     /// State derivative for stator voltages (v_qs, v_ds), frame speed ω (electrical rad/s) and
     /// the mechanical load on the shaft (load + friction torque as a function of speed).
-    fn derivative(&self, s: &DqState, v_qs: f64, v_ds: f64, omega: f64, inertia: f64, load: &dyn Fn(f64) -> f64) -> DqState {
+    fn derivative(
+        &self,
+        s: &DqState,
+        v_qs: f64,
+        v_ds: f64,
+        omega: f64,
+        inertia: f64,
+        load: &dyn Fn(f64) -> f64,
+    ) -> DqState {
         let a = self.algebraic(s);
         let wb = self.omega_b;
         let omega_r = self.pole_pairs * s.omega_m;
         DqState {
-            psi_qs: wb * (v_qs - omega / wb * s.psi_ds + self.r_s / self.x_ls * (a.psi_mq - s.psi_qs)),
-            psi_ds: wb * (v_ds + omega / wb * s.psi_qs + self.r_s / self.x_ls * (a.psi_md - s.psi_ds)),
-            psi_qr: wb * (-(omega - omega_r) / wb * s.psi_dr + self.r_r / self.x_lr * (a.psi_mq - s.psi_qr)),
-            psi_dr: wb * ((omega - omega_r) / wb * s.psi_qr + self.r_r / self.x_lr * (a.psi_md - s.psi_dr)),
+            psi_qs: wb
+                * (v_qs - omega / wb * s.psi_ds + self.r_s / self.x_ls * (a.psi_mq - s.psi_qs)),
+            psi_ds: wb
+                * (v_ds + omega / wb * s.psi_qs + self.r_s / self.x_ls * (a.psi_md - s.psi_ds)),
+            psi_qr: wb
+                * (-(omega - omega_r) / wb * s.psi_dr
+                    + self.r_r / self.x_lr * (a.psi_mq - s.psi_qr)),
+            psi_dr: wb
+                * ((omega - omega_r) / wb * s.psi_qr
+                    + self.r_r / self.x_lr * (a.psi_md - s.psi_dr)),
             omega_m: (a.torque_nm - load(s.omega_m)) / inertia,
         }
     }
@@ -145,7 +171,14 @@ impl DqDrive {
             psi_dr: psi_md,
             omega_m: initial_speed_rad_s,
         };
-        let mut d = DqDrive { machine, state, ifoc, energy: DriveEnergy::default(), stored_initial_j: 0.0, params };
+        let mut d = DqDrive {
+            machine,
+            state,
+            ifoc,
+            energy: DriveEnergy::default(),
+            stored_initial_j: 0.0,
+            params,
+        };
         d.stored_initial_j = d.stored_energy();
         d
     }
@@ -155,13 +188,19 @@ impl DqDrive {
     }
 
     fn stored_energy(&self) -> f64 {
-        0.5 * self.params.inertia() * self.state.omega_m.powi(2) + self.machine.magnetic_energy(&self.state)
+        0.5 * self.params.inertia() * self.state.omega_m.powi(2)
+            + self.machine.magnetic_energy(&self.state)
     }
 
     fn core_loss_resistance(&self, electrical_hz: f64) -> f64 {
         // Annex B §8: Rc falls with frequency (192.9 Ω at 15 Hz … 676.9 Ω at 60 Hz)
         let f = [15.0, 30.0, 45.0, 60.0];
-        let rc = [192.9, 371.5, 531.4, self.params.machine.core_loss_resistance_ohm];
+        let rc = [
+            192.9,
+            371.5,
+            531.4,
+            self.params.machine.core_loss_resistance_ohm,
+        ];
         let hz = electrical_hz.abs().max(1.0);
         if hz < 15.0 {
             rc[0] * hz / 15.0
@@ -192,7 +231,13 @@ impl DqDrive {
     }
 
     /// Advances `dt` in `substeps` RK4 steps, the controller sampled at each.
-    pub fn step(&mut self, dt: f64, substeps: usize, speed_command: f64, load_torque: f64) -> DriveOutput {
+    pub fn step(
+        &mut self,
+        dt: f64,
+        substeps: usize,
+        speed_command: f64,
+        load_torque: f64,
+    ) -> DriveOutput {
         let n = substeps.max(1);
         let h = dt / n as f64;
         let inertia = self.params.inertia();
@@ -201,20 +246,30 @@ impl DqDrive {
         let mut last_power = 0.0;
         for _ in 0..n {
             let a0 = self.machine.algebraic(&self.state);
-            let cmd = self.ifoc.control(h, speed_command, &self.state, &a0, &self.machine);
+            let cmd = self
+                .ifoc
+                .control(h, speed_command, &self.state, &a0, &self.machine);
             let p0 = self.powers(&self.state, cmd.v_qs, cmd.v_ds, cmd.omega_e, load_torque);
             let s = self.state;
-            let d = |st: &DqState| self.machine.derivative(st, cmd.v_qs, cmd.v_ds, cmd.omega_e, inertia, &load);
+            let d = |st: &DqState| {
+                self.machine
+                    .derivative(st, cmd.v_qs, cmd.v_ds, cmd.omega_e, inertia, &load)
+            };
             let k1 = d(&s);
             let k2 = d(&axpy(&s, &k1, 0.5 * h));
             let k3 = d(&axpy(&s, &k2, 0.5 * h));
             let k4 = d(&axpy(&s, &k3, h));
             let next = DqState {
-                psi_qs: s.psi_qs + h / 6.0 * (k1.psi_qs + 2.0 * k2.psi_qs + 2.0 * k3.psi_qs + k4.psi_qs),
-                psi_ds: s.psi_ds + h / 6.0 * (k1.psi_ds + 2.0 * k2.psi_ds + 2.0 * k3.psi_ds + k4.psi_ds),
-                psi_qr: s.psi_qr + h / 6.0 * (k1.psi_qr + 2.0 * k2.psi_qr + 2.0 * k3.psi_qr + k4.psi_qr),
-                psi_dr: s.psi_dr + h / 6.0 * (k1.psi_dr + 2.0 * k2.psi_dr + 2.0 * k3.psi_dr + k4.psi_dr),
-                omega_m: s.omega_m + h / 6.0 * (k1.omega_m + 2.0 * k2.omega_m + 2.0 * k3.omega_m + k4.omega_m),
+                psi_qs: s.psi_qs
+                    + h / 6.0 * (k1.psi_qs + 2.0 * k2.psi_qs + 2.0 * k3.psi_qs + k4.psi_qs),
+                psi_ds: s.psi_ds
+                    + h / 6.0 * (k1.psi_ds + 2.0 * k2.psi_ds + 2.0 * k3.psi_ds + k4.psi_ds),
+                psi_qr: s.psi_qr
+                    + h / 6.0 * (k1.psi_qr + 2.0 * k2.psi_qr + 2.0 * k3.psi_qr + k4.psi_qr),
+                psi_dr: s.psi_dr
+                    + h / 6.0 * (k1.psi_dr + 2.0 * k2.psi_dr + 2.0 * k3.psi_dr + k4.psi_dr),
+                omega_m: s.omega_m
+                    + h / 6.0 * (k1.omega_m + 2.0 * k2.omega_m + 2.0 * k3.omega_m + k4.omega_m),
             };
             self.state = next;
             let p1 = self.powers(&self.state, cmd.v_qs, cmd.v_ds, cmd.omega_e, load_torque);
@@ -232,6 +287,10 @@ impl DqDrive {
         }
         self.energy.stored_change_j = self.stored_energy() - self.stored_initial_j;
         let a = self.machine.algebraic(&self.state);
-        DriveOutput { speed_rad_s: self.state.omega_m, electrical_power_w: last_power, electromagnetic_torque_nm: a.torque_nm }
+        DriveOutput {
+            speed_rad_s: self.state.omega_m,
+            electrical_power_w: last_power,
+            electromagnetic_torque_nm: a.torque_nm,
+        }
     }
 }

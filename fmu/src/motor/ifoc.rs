@@ -74,11 +74,19 @@ impl Ifoc {
     }
 
     /// One controller sample of period `h`.
-    pub fn control(&mut self, h: f64, speed_command: f64, s: &DqState, a: &DqAlgebraic, m: &Machine) -> VoltageCommand {
+    pub fn control(
+        &mut self,
+        h: f64,
+        speed_command: f64,
+        s: &DqState,
+        a: &DqAlgebraic,
+        m: &Machine,
+    ) -> VoltageCommand {
         // ramp generator: 2nd-order filter of the command, integrated exactly enough (semi-implicit)
         if self.filter_on {
             let (w, z) = (self.filter_wn, self.filter_zeta);
-            let acc = w * w * (speed_command - self.speed_reference_rad_s) - 2.0 * z * w * self.speed_reference_rate;
+            let acc = w * w * (speed_command - self.speed_reference_rad_s)
+                - 2.0 * z * w * self.speed_reference_rate;
             self.speed_reference_rate += h * acc;
             self.speed_reference_rad_s += h * self.speed_reference_rate;
         } else {
@@ -113,6 +121,10 @@ impl Ifoc {
             self.iq_integral += eq * h;
             self.id_integral += ed * h;
         }
-        VoltageCommand { v_qs, v_ds, omega_e }
+        VoltageCommand {
+            v_qs,
+            v_ds,
+            omega_e,
+        }
     }
 }

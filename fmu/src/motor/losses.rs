@@ -17,7 +17,10 @@ pub struct LossTables {
 impl LossTables {
     pub fn load(motor_dir: &Path) -> Result<Self, ModelError> {
         let read = |name: &str| Table2::from_csv(&motor_dir.join(name), 1.0, crate::RPM, 1.0);
-        Ok(LossTables { inverter: read("annex_b_inverter_loss_vector.csv")?, total: read("annex_b_total_loss_vector.csv")? })
+        Ok(LossTables {
+            inverter: read("annex_b_inverter_loss_vector.csv")?,
+            total: read("annex_b_total_loss_vector.csv")?,
+        })
     }
 
     /// Inverter loss at shaft speed ω and torque T, W (table clamped at its edges).

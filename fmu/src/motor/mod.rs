@@ -69,8 +69,14 @@ pub struct DriveOutput {
 impl Drive {
     pub fn new(kind: MotorModelKind, params: &MotorParams, initial_speed_rad_s: f64) -> Self {
         match kind {
-            MotorModelKind::Dq => Drive::Dq(Box::new(dq::DqDrive::new(params.clone(), initial_speed_rad_s))),
-            MotorModelKind::Reduced => Drive::Reduced(reduced::ReducedDrive::new(params.clone(), initial_speed_rad_s)),
+            MotorModelKind::Dq => Drive::Dq(Box::new(dq::DqDrive::new(
+                params.clone(),
+                initial_speed_rad_s,
+            ))),
+            MotorModelKind::Reduced => Drive::Reduced(reduced::ReducedDrive::new(
+                params.clone(),
+                initial_speed_rad_s,
+            )),
         }
     }
 
@@ -82,7 +88,13 @@ impl Drive {
     }
 
     /// Advances the drive by `dt` with `speed_command` and the pump's load torque held.
-    pub fn step(&mut self, dt: f64, substeps: usize, speed_command_rad_s: f64, load_torque_nm: f64) -> DriveOutput {
+    pub fn step(
+        &mut self,
+        dt: f64,
+        substeps: usize,
+        speed_command_rad_s: f64,
+        load_torque_nm: f64,
+    ) -> DriveOutput {
         match self {
             Drive::Dq(d) => d.step(dt, substeps, speed_command_rad_s, load_torque_nm),
             Drive::Reduced(d) => d.step(dt, speed_command_rad_s, load_torque_nm),

@@ -56,9 +56,17 @@ pub struct MotorParams {
 impl MotorParams {
     pub fn load(motor_dir: &Path) -> Result<Self, ModelError> {
         let path = motor_dir.join("induction_motor.toml");
-        let text = std::fs::read_to_string(&path).map_err(|source| ModelError::Io { path: path.clone(), source })?;
+        let text = std::fs::read_to_string(&path).map_err(|source| ModelError::Io {
+            path: path.clone(),
+            source,
+        })?;
         let machine: MotorFile = toml::from_str(&text).map_err(|e| ModelError::parse(&path, e))?;
-        Ok(MotorParams { machine, losses: LossTables::load(motor_dir)?, load_inertia_kg_m2: 0.0, speed_reference_filter: true })
+        Ok(MotorParams {
+            machine,
+            losses: LossTables::load(motor_dir)?,
+            load_inertia_kg_m2: 0.0,
+            speed_reference_filter: true,
+        })
     }
 
     pub fn base_omega(&self) -> f64 {

@@ -16,5 +16,9 @@ pub struct UnitOutput {
 pub fn unit_output(curve: &UnitCurve, omega: f64, outlet_pa: f64, suction_pa: f64) -> UnitOutput {
     let dp = outlet_pa - suction_pa;
     let (q, _) = curve.flow(omega, dp);
-    UnitOutput { flow_m3_s: q, torque_nm: curve.torque(omega, dp), hydraulic_power_w: dp * q }
+    UnitOutput {
+        flow_m3_s: q,
+        torque_nm: curve.torque(omega, dp),
+        hydraulic_power_w: dp * q,
+    }
 }

@@ -8,6 +8,7 @@
 //! the largest, every unit at maximum speed.
 
 use super::curve::{combination_flow, combination_speed, combination_torque, UnitCurve};
+use crate::motor::losses::LossTables;
 use crate::table::read_csv;
 use crate::ModelError;
 use serde::{Deserialize, Serialize};
@@ -22,6 +23,21 @@ pub struct MapSpec {
     pub flow_step_m3_s: f64,
     pub min_speed_rad_s: f64,
     pub max_speed_rad_s: f64,
+    #[serde(default)]
+    pub criterion: Criterion,
+}
+
+/// What "best efficiency" means when the selector ranks combinations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Criterion {
+    /// pump overall efficiency p·q/(T·ω), eq. 4.15
+    #[default]
+    Pump,
+    /// hydraulic output over electrical input p·q/(T·ω + drive losses), with the Annex B
+    /// losses of motor and inverter; this is how Table 6.5 reads, and it favours a large unit
+    /// at low speed over a small one at high speed, as Table 6.3 does
+    Electrical,
 }
 
 /// Selection, speed, efficiency and torque maps over pressure × flow.
@@ -47,8 +63,19 @@ pub struct Selection {
 }
 
 /// Best combination at one operating point (eq. 4.15–4.18).
-pub fn select(units: &[UnitCurve], spec: &MapSpec, p: f64, q: f64) -> Selection {
-    let none = Selection { combination: 0, speed_rad_s: 0.0, efficiency: 0.0, torque_nm: 0.0 };
+pub fn select(
+    units: &[UnitCurve],
+    spec: &MapSpec,
+    losses: Option<&LossTables>,
+    p: f64,
+    q: f64,
+) -> Selection {
+    let none = Selection {
+        combination: 0,
+        speed_rad_s: 0.0,
+        efficiency: 0.0,
+        torque_nm: 0.0,
+    };
     if q <= 0.0 {
         return none;
     }
@@ -62,9 +89,18 @@ pub fn select(units: &[UnitCurve], spec: &MapSpec, p: f64, q: f64) -> Selection 
             continue;
         }
         let t = combination_torque(units, c, w, p_rank);
-        let eta = p_rank * q / (t * w);
+        let drive_loss = match (spec.criterion, losses) {
+            (Criterion::Electrical, Some(l)) => l.total_w(w, t),
+            _ => 0.0,
+        };
+        let eta = p_rank * q / (t * w + drive_loss);
         if best.is_none_or(|b| eta > b.efficiency + 1e-12) {
-            best = Some(Selection { combination: c as u8, speed_rad_s: w, efficiency: eta, torque_nm: combination_torque(units, c, w, p) });
+            best = Some(Selection {
+                combination: c as u8,
+                speed_rad_s: w,
+                efficiency: eta,
+                torque_nm: combination_torque(units, c, w, p),
+            });
         }
     }
     if let Some(b) = best {
@@ -76,15 +112,24 @@ pub fn select(units: &[UnitCurve], spec: &MapSpec, p: f64, q: f64) -> Selection 
         .map(|c| (c, combination_flow(units, c, w_min, p)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .unwrap_or((1, 0.0));
-    let (c, w) = if q < q_small { (c_small, w_min) } else { (n_comb - 1, spec.max_speed_rad_s) };
+    let (c, w) = if q < q_small {
+        (c_small, w_min)
+    } else {
+        (n_comb - 1, spec.max_speed_rad_s)
+    };
     let t = combination_torque(units, c, w, p);
     let q_delivered = combination_flow(units, c, w, p);
-    Selection { combination: c as u8, speed_rad_s: w, efficiency: p_rank * q_delivered.max(0.0) / (t.max(1e-9) * w), torque_nm: t }
+    Selection {
+        combination: c as u8,
+        speed_rad_s: w,
+        efficiency: p_rank * q_delivered.max(0.0) / (t.max(1e-9) * w),
+        torque_nm: t,
+    }
 }
 
 impl PumpMaps {
     /// Generates the four maps for a set of units over a grid.
-    pub fn generate(units: &[UnitCurve], spec: MapSpec) -> Self {
+    pub fn generate(units: &[UnitCurve], spec: MapSpec, losses: Option<&LossTables>) -> Self {
         let np = (spec.max_pressure_pa / spec.pressure_step_pa).round() as usize + 1;
         let nq = (spec.max_flow_m3_s / spec.flow_step_m3_s).round() as usize + 1;
         let pressures_pa: Vec<f64> = (0..np).map(|i| i as f64 * spec.pressure_step_pa).collect();
@@ -100,7 +145,7 @@ impl PumpMaps {
         };
         for i in 0..np {
             for j in 0..nq {
-                let s = select(units, &spec, m.pressures_pa[i], m.flows_m3_s[j]);
+                let s = select(units, &spec, losses, m.pressures_pa[i], m.flows_m3_s[j]);
                 m.selection[i][j] = s.combination;
                 m.speed_rad_s[i][j] = s.speed_rad_s;
                 m.efficiency[i][j] = s.efficiency;
@@ -137,7 +182,10 @@ impl PumpMaps {
             }
             h
         };
-        let write = |name: &str, what: &str, cell: &dyn Fn(usize, usize) -> String| -> std::io::Result<()> {
+        let write = |name: &str,
+                     what: &str,
+                     cell: &dyn Fn(usize, usize) -> String|
+         -> std::io::Result<()> {
             let mut s = format!("# {comment}\n# {what}\n{header}\n");
             for i in 0..self.pressures_pa.len() {
                 s.push_str(&format!("{}", (self.pressures_pa[i] / crate::BAR).round()));
@@ -149,19 +197,40 @@ impl PumpMaps {
             }
             std::fs::write(dir.join(name), s)
         };
-        write("selection.csv", "unit-combination bit mask (bit 0 = first unit)", &|i, j| self.selection[i][j].to_string())?;
-        write("speed_rpm.csv", "shaft speed [rpm]", &|i, j| format!("{:.1}", self.speed_rad_s[i][j] / crate::RPM))?;
-        write("efficiency.csv", "pump overall efficiency p*q/(T*w) [-]", &|i, j| format!("{:.4}", self.efficiency[i][j]))?;
-        write("torque_nm.csv", "shaft torque [N.m]", &|i, j| format!("{:.3}", self.torque_nm[i][j]))?;
-        std::fs::write(dir.join("spec.json"), serde_json::to_string_pretty(&self.spec).unwrap_or_default())
+        write(
+            "selection.csv",
+            "unit-combination bit mask (bit 0 = first unit)",
+            &|i, j| self.selection[i][j].to_string(),
+        )?;
+        write("speed_rpm.csv", "shaft speed [rpm]", &|i, j| {
+            format!("{:.1}", self.speed_rad_s[i][j] / crate::RPM)
+        })?;
+        write(
+            "efficiency.csv",
+            "efficiency of the selection criterion (spec.json) [-]",
+            &|i, j| format!("{:.4}", self.efficiency[i][j]),
+        )?;
+        write("torque_nm.csv", "shaft torque [N.m]", &|i, j| {
+            format!("{:.3}", self.torque_nm[i][j])
+        })?;
+        std::fs::write(
+            dir.join("spec.json"),
+            serde_json::to_string_pretty(&self.spec).unwrap_or_default(),
+        )
     }
 
     /// Reads maps written by [`PumpMaps::write_csv`].
     pub fn read_csv(dir: &Path) -> Result<Self, ModelError> {
         let spec_path = dir.join("spec.json");
-        let spec_text = std::fs::read_to_string(&spec_path).map_err(|source| ModelError::Io { path: spec_path.clone(), source })?;
-        let spec: MapSpec = serde_json::from_str(&spec_text).map_err(|e| ModelError::parse(&spec_path, e))?;
-        let load = |name: &str, scale: f64| -> Result<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>), ModelError> {
+        let spec_text = std::fs::read_to_string(&spec_path).map_err(|source| ModelError::Io {
+            path: spec_path.clone(),
+            source,
+        })?;
+        let spec: MapSpec =
+            serde_json::from_str(&spec_text).map_err(|e| ModelError::parse(&spec_path, e))?;
+        let load = |name: &str,
+                    scale: f64|
+         -> Result<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>), ModelError> {
             let path = dir.join(name);
             let (header, rows) = read_csv(&path)?;
             let flows = header
@@ -172,22 +241,92 @@ impl PumpMaps {
                         .trim_end_matches("_lpm")
                         .parse::<f64>()
                         .map(|v| v * crate::LPM)
-                        .map_err(|_| ModelError::parse(&path, format!("column '{h}' is not q_<L/min>_lpm")))
+                        .map_err(|_| {
+                            ModelError::parse(&path, format!("column '{h}' is not q_<L/min>_lpm"))
+                        })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
             let pressures = rows.iter().map(|r| r[0] * crate::BAR).collect();
-            let values = rows.iter().map(|r| r[1..].iter().map(|v| v * scale).collect()).collect();
+            let values = rows
+                .iter()
+                .map(|r| r[1..].iter().map(|v| v * scale).collect())
+                .collect();
             Ok((pressures, flows, values))
         };
         let (pressures_pa, flows_m3_s, sel) = load("selection.csv", 1.0)?;
         let (_, _, speed_rad_s) = load("speed_rpm.csv", crate::RPM)?;
         let (_, _, efficiency) = load("efficiency.csv", 1.0)?;
         let (_, _, torque_nm) = load("torque_nm.csv", 1.0)?;
-        let shape_ok = |m: &Vec<Vec<f64>>| m.len() == pressures_pa.len() && m.iter().all(|r| r.len() == flows_m3_s.len());
-        if !(shape_ok(&sel) && shape_ok(&speed_rad_s) && shape_ok(&efficiency) && shape_ok(&torque_nm)) || pressures_pa.is_empty() {
+        let shape_ok = |m: &Vec<Vec<f64>>| {
+            m.len() == pressures_pa.len() && m.iter().all(|r| r.len() == flows_m3_s.len())
+        };
+        if !(shape_ok(&sel)
+            && shape_ok(&speed_rad_s)
+            && shape_ok(&efficiency)
+            && shape_ok(&torque_nm))
+            || pressures_pa.is_empty()
+        {
             return Err(ModelError::parse(dir, "map files disagree in shape"));
         }
-        let selection = sel.iter().map(|r| r.iter().map(|&v| v as u8).collect()).collect();
-        Ok(PumpMaps { spec, pressures_pa, flows_m3_s, selection, speed_rad_s, efficiency, torque_nm })
+        let selection = sel
+            .iter()
+            .map(|r| r.iter().map(|&v| v as u8).collect())
+            .collect();
+        Ok(PumpMaps {
+            spec,
+            pressures_pa,
+            flows_m3_s,
+            selection,
+            speed_rad_s,
+            efficiency,
+            torque_nm,
+        })
+    }
+}
+
+/// How a generated map compares with the thesis's Tables 6.3 and 6.4 at their grid.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Agreement {
+    pub cells: usize,
+    pub selection_agree: usize,
+    pub selection_agree_fraction: f64,
+    /// among the cells where the combination agrees, those whose speed is within 5 %
+    pub speed_within_5pct: usize,
+    pub speed_within_5pct_fraction: f64,
+    pub speed_max_relative_error_where_agree: f64,
+}
+
+/// Samples the maps at the thesis grid (20–100 bar × 1–16 L/min).
+pub fn compare_with_thesis(
+    maps: &PumpMaps,
+    tables: &super::thesis_tables::BenchTables,
+) -> Agreement {
+    let (mut cells, mut agree, mut speed_ok, mut worst) = (0, 0, 0, 0.0_f64);
+    for (i, p_bar) in tables.selection.pressures_bar.iter().enumerate() {
+        for (j, q_lpm) in tables.selection.flows_lpm.iter().enumerate() {
+            let label = tables.selection.values[i][j] as u32;
+            if label == 0 {
+                continue;
+            }
+            cells += 1;
+            let (a, b) = maps.cell(p_bar * crate::BAR, q_lpm * crate::LPM);
+            if maps.selection[a][b] as usize == super::curve::thesis_label_to_mask(label) {
+                agree += 1;
+                let thesis = tables.speed_rpm.values[i][j] * crate::RPM;
+                let rel = (maps.speed_rad_s[a][b] - thesis).abs() / thesis;
+                worst = worst.max(rel);
+                if rel <= 0.05 {
+                    speed_ok += 1;
+                }
+            }
+        }
+    }
+    Agreement {
+        cells,
+        selection_agree: agree,
+        selection_agree_fraction: agree as f64 / cells.max(1) as f64,
+        speed_within_5pct: speed_ok,
+        speed_within_5pct_fraction: speed_ok as f64 / agree.max(1) as f64,
+        speed_max_relative_error_where_agree: worst,
     }
 }

@@ -23,7 +23,9 @@ impl ThesisTable {
             .map(|h| {
                 h.split('_')
                     .find_map(|s| s.parse::<f64>().ok())
-                    .ok_or_else(|| ModelError::parse(path, format!("column '{h}' carries no flow value")))
+                    .ok_or_else(|| {
+                        ModelError::parse(path, format!("column '{h}' carries no flow value"))
+                    })
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(ThesisTable {
