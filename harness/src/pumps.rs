@@ -30,7 +30,7 @@ pub struct PumpsArgs {
 /// The map sets this project ships: (directory, unit names, min rpm, max rpm).
 pub const MAP_SETS: [(&str, &[&str], f64, f64); 2] = [
     ("bench", &["p1_2.5", "p2_4", "p3_6"], 0.0, 0.0),
-    ("pair_3_6", &["u_3", "p3_6"], 100.0, 1610.0),
+    ("pair_3_6", &["u_3", "p3_6"], 500.0, 1610.0),
 ];
 
 pub fn run(resources: &Path, a: PumpsArgs) -> Result<(), String> {

@@ -54,6 +54,8 @@ pub struct Case {
     pub assistive_load: Option<bool>,
     pub motor_model: Option<MotorModelKind>,
     pub step_s: Option<f64>,
+    /// filter the speed command like the bench inverter (only the dq model)
+    pub speed_reference_filter: Option<bool>,
     pub suction_pressure_pa: Option<f64>,
     pub duration_s: Option<f64>,
     pub initial_position_m: Option<f64>,
@@ -165,6 +167,9 @@ pub fn case_config(
     }
     if let Some(m) = case.motor_model {
         cfg.motor.model = m;
+    }
+    if let Some(f) = case.speed_reference_filter {
+        cfg.motor.speed_reference_filter = f;
     }
     if let Some(h) = case.step_s {
         cfg.step_s = h;

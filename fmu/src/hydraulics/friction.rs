@@ -135,8 +135,9 @@ impl LuGre {
             )
         };
         let (force, z) = f(v);
-        let h = 1e-8;
-        let dforce_dv = (f(v + h).0 - f(v - h).0) / (2.0 * h);
+        // forward difference: the force is smooth (side blend, rounded |v|) at this scale
+        let h = 1e-9 * (1.0 + v.abs() * 1e3);
+        let dforce_dv = (f(v + h).0 - force) / h;
         FrictionEval {
             force_n: force,
             dforce_dv,

@@ -76,21 +76,53 @@ impl Assembly {
 
     /// Newton update with unknowns measured in `unknown_scale` and equations in `eq_scale`, so
     /// that pressures (MPa), flows (1e-4 m³/s) and forces (10 kN) meet as numbers of order one.
+    /// Gaussian elimination with partial pivoting on the n×n block only: for seven unknowns this
+    /// is a third of the work of a general 9×9 LU, and it runs every step.
     pub fn newton_step_scaled(&self, unknown_scale: &Vector, eq_scale: &Vector) -> Option<Vector> {
-        let mut j = self.jacobian;
-        let mut r = self.residual;
-        for i in 0..self.n {
-            for k in 0..self.n {
-                j[(i, k)] *= unknown_scale[k] / eq_scale[i];
+        let n = self.n;
+        let mut a = [[0.0_f64; MAX_UNKNOWNS]; MAX_UNKNOWNS];
+        let mut r = [0.0_f64; MAX_UNKNOWNS];
+        for i in 0..n {
+            let inv = 1.0 / eq_scale[i];
+            for k in 0..n {
+                a[i][k] = self.jacobian[(i, k)] * unknown_scale[k] * inv;
             }
-            r[i] /= eq_scale[i];
+            r[i] = -self.residual[i] * inv;
         }
-        for k in self.n..MAX_UNKNOWNS {
-            j[(k, k)] = 1.0;
-            r[k] = 0.0;
+        for col in 0..n {
+            let pivot = (col..n).max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))?;
+            if a[pivot][col].abs() < 1e-300 || !a[pivot][col].is_finite() {
+                return None;
+            }
+            a.swap(col, pivot);
+            r.swap(col, pivot);
+            let inv = 1.0 / a[col][col];
+            for row in (col + 1)..n {
+                let f = a[row][col] * inv;
+                if f != 0.0 {
+                    for k in col..n {
+                        a[row][k] -= f * a[col][k];
+                    }
+                    r[row] -= f * r[col];
+                }
+            }
         }
-        let d = j.lu().solve(&(-r))?;
-        Some(d.component_mul(unknown_scale))
+        let mut d = Vector::zeros();
+        for i in (0..n).rev() {
+            let mut s = r[i];
+            for k in (i + 1)..n {
+                s -= a[i][k] * d[k];
+            }
+            d[i] = s / a[i][i];
+        }
+        for i in 0..n {
+            d[i] *= unknown_scale[i];
+        }
+        if d.iter().all(|v| v.is_finite()) {
+            Some(d)
+        } else {
+            None
+        }
     }
 
     /// Scaled 2-norm of the residual.

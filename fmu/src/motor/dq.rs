@@ -214,7 +214,10 @@ impl DqDrive {
         let m = &self.machine;
         let air_gap_peak = omega_e / m.omega_b * (a.psi_mq.powi(2) + a.psi_md.powi(2)).sqrt();
         let rc = self.core_loss_resistance(omega_e / (2.0 * std::f64::consts::PI));
-        let core = 1.5 * air_gap_peak * air_gap_peak / rc;
+        let stator_hz = (omega_e / (2.0 * std::f64::consts::PI)).abs();
+        // core loss of the fundamental (Rc) plus the PWM harmonic losses, both drawn by the stator
+        let core = 1.5 * air_gap_peak * air_gap_peak / rc
+            + self.params.machine.pwm_harmonic_loss_w_per_hz * stator_hz;
         let dq_input = 1.5 * (v_qs * a.i_qs + v_ds * a.i_ds);
         let friction = self.params.friction_windage_torque(s.omega_m) * s.omega_m;
         let shaft = load_torque * s.omega_m;

@@ -31,6 +31,8 @@ pub struct Ifoc {
     ls: f64,
     tau_r: f64,
     pole_pairs: f64,
+    /// d-axis current rise per N·m of torque reference (flux boost under load), A/(N·m)
+    flux_boost_a_per_nm: f64,
     filter_on: bool,
     filter_wn: f64,
     filter_zeta: f64,
@@ -38,6 +40,8 @@ pub struct Ifoc {
     pub speed_reference_rad_s: f64,
     speed_reference_rate: f64,
     speed_integral: f64,
+    /// rotor flux estimate of the current model, dλ/dt = (L_m·i_ds* − λ)/τ_r, Wb (peak)
+    pub rotor_flux_wb: f64,
     iq_integral: f64,
     id_integral: f64,
 }
@@ -62,12 +66,14 @@ impl Ifoc {
             ls,
             tau_r: lr / m.r_r,
             pole_pairs: m.pole_pairs,
+            flux_boost_a_per_nm: c.flux_boost_a_per_nm,
             filter_on: p.speed_reference_filter,
             filter_wn: p.machine.reduced.natural_frequency_rad_s,
             filter_zeta: p.machine.reduced.damping_ratio,
             speed_reference_rad_s: initial_speed,
             speed_reference_rate: 0.0,
             speed_integral: 0.0,
+            rotor_flux_wb: m.x_m / wb * c.magnetizing_current_rms_a * std::f64::consts::SQRT_2,
             iq_integral: 0.0,
             id_integral: 0.0,
         }
@@ -100,14 +106,19 @@ impl Ifoc {
         if unclamped.abs() <= self.torque_limit {
             self.speed_integral += e * h;
         }
-        // rotor flux (peak) held by i_ds*: λ_dr = L_m·i_ds*
-        let lambda_dr = m.x_m / m.omega_b * self.i_ds_ref_a;
+        // flux reference: the magnetizing current, raised with the torque reference as the
+        // bench inverter does (Annex B test 3: 16.4 A rms at 44.5 N·m and 450 rpm, not the 18.8 A
+        // a constant flux would need); the rotor flux follows through the rotor time constant
+        let i_ds_ref = self.i_ds_ref_a + self.flux_boost_a_per_nm * torque_ref.abs();
+        let lm = m.x_m / m.omega_b;
+        self.rotor_flux_wb += h * (lm * i_ds_ref - self.rotor_flux_wb) / self.tau_r;
+        let lambda_dr = self.rotor_flux_wb.max(1e-3);
         let iq_ref = torque_ref / (1.5 * self.pole_pairs * self.lm_over_lr * lambda_dr);
-        let slip = iq_ref / (self.tau_r * self.i_ds_ref_a);
+        let slip = lm * iq_ref / (self.tau_r * lambda_dr);
         let omega_e = self.pole_pairs * s.omega_m + slip;
         // current PI + decoupling feed-forward
         let eq = iq_ref - a.i_qs;
-        let ed = self.i_ds_ref_a - a.i_ds;
+        let ed = i_ds_ref - a.i_ds;
         let vq_ff = omega_e * (self.sigma_ls * a.i_ds + self.lm_over_lr * lambda_dr);
         let vd_ff = -omega_e * self.sigma_ls * a.i_qs;
         let mut v_qs = self.kp_current * eq + self.ki_current * (self.iq_integral + eq * h) + vq_ff;

@@ -108,3 +108,22 @@ impl Drive {
         }
     }
 }
+
+/// Steady-state grid input power of the dq drive holding `speed_rad_s` against a constant
+/// `load_torque_nm`: simulated from the operating point until settled, averaged over the last
+/// half second. Used to check the model against the Annex B measurements.
+pub fn dq_steady_state_input_w(params: &MotorParams, speed_rad_s: f64, load_torque_nm: f64) -> f64 {
+    let mut p = params.clone();
+    p.speed_reference_filter = false;
+    let mut d = dq::DqDrive::new(p, speed_rad_s);
+    let h = 2.5e-4;
+    let (settle, average) = (1.5, 0.5);
+    for _ in 0..(settle / h) as usize {
+        d.step(h, 1, speed_rad_s, load_torque_nm);
+    }
+    let e0 = d.energy.electrical_j;
+    for _ in 0..(average / h) as usize {
+        d.step(h, 1, speed_rad_s, load_torque_nm);
+    }
+    (d.energy.electrical_j - e0) / average
+}

@@ -8,6 +8,7 @@ use std::path::Path;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IfocParams {
     pub magnetizing_current_rms_a: f64,
+    pub flux_boost_a_per_nm: f64,
     pub speed_kp_nm_per_rad_s: f64,
     pub speed_ki_nm_per_rad: f64,
     pub current_bandwidth_rad_s: f64,
@@ -37,6 +38,8 @@ pub struct MotorFile {
     pub rotor_inertia_kg_m2: f64,
     pub friction_torque_nm: f64,
     pub windage_coefficient_nm_s_rad: f64,
+    /// PWM harmonic loss per Hz of stator frequency, W/Hz
+    pub pwm_harmonic_loss_w_per_hz: f64,
     pub ifoc: IfocParams,
     pub reduced: ReducedParams,
 }
