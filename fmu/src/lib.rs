@@ -17,6 +17,7 @@ pub mod pump;
 pub mod table;
 pub mod vsdeha;
 
+
 pub use error::ModelError;
 
 /// Litres per minute in m³/s.

@@ -1,6 +1,7 @@
 //! `vsdeha`: run bench scenarios, regenerate pump curves and maps, package the FMUs.
 
 mod bench;
+mod package;
 mod pumps;
 
 use clap::{Parser, Subcommand};
@@ -27,6 +28,10 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Reconstruct the pump-unit curves from Tables 6.3–6.6 and regenerate the maps
     Pumps(pumps::PumpsArgs),
+    /// Package the VSDEHA as an FMI 2.0 co-simulation FMU (DIR/vsdeha.fmu)
+    Package(package::PackageArgs),
+    /// Print the FMU's modelDescription.xml (the repository root keeps a copy)
+    ModelDescription,
 }
 
 /// The repository's resources directory, found from the executable or the working directory.
@@ -52,6 +57,11 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Bench(a) => bench::run(&resources, a),
         Command::Pumps(a) => pumps::run(&resources, a),
+        Command::Package(a) => package::run(&resources, a),
+        Command::ModelDescription => {
+            print!("{}", vsdeha::fmi::model_description::model_description::<vsdeha::fmi::vsdeha_model::VsdehaFmu>());
+            Ok(())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,338 @@
+//! One FMU instance: the FMI 2.0 co-simulation state machine around a model. Every call is
+//! checked against the state; a refused call returns Error (or Discard) with a log message and,
+//! for Error, leaves the instance in the error state, from which fmi2Reset brings it back.
+
+use super::model::{FmuModel, VarType, Variable};
+
+/// fmi2Status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// States of Figure 2 (co-simulation) of the FMI 2.0 standard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+/// Where log messages go (the importer's callback, wrapped by the ABI layer).
+pub trait Logger: Send {
+    fn log(&self, status: Status, category: &str, message: &str);
+}
+
+pub struct Instance<M: FmuModel> {
+    pub name: String,
+    pub phase: Phase,
+    pub model: M,
+    logger: Box<dyn Logger>,
+    logging_on: bool,
+    categories: Vec<String>,
+    stop_time_s: Option<f64>,
+    last_successful_time_s: f64,
+}
+
+/// Saved instance: the phase and the model's bytes.
+const STATE_MAGIC: &[u8; 8] = b"VSDEHA01";
+
+impl<M: FmuModel> Instance<M> {
+    pub fn new(name: String, guid: &str, resources: &std::path::Path, logger: Box<dyn Logger>, logging_on: bool) -> Result<Self, (Box<dyn Logger>, String)> {
+        let info = M::info();
+        if guid != info.guid {
+            return Err((logger, format!("GUID '{guid}' does not match this FMU's '{}'", info.guid)));
+        }
+        match M::instantiate(resources) {
+            Ok(model) => Ok(Instance {
+                name,
+                phase: Phase::Instantiated,
+                model,
+                logger,
+                logging_on,
+                categories: info.log_categories.iter().map(|c| c.0.to_string()).collect(),
+                stop_time_s: None,
+                last_successful_time_s: 0.0,
+            }),
+            Err(e) => Err((logger, e)),
+        }
+    }
+
+    pub fn log(&self, status: Status, category: &str, message: &str) {
+        // errors are always reported; the rest only with logging on and the category enabled
+        let wanted = status == Status::Error || status == Status::Fatal || (self.logging_on && self.categories.iter().any(|c| c == category));
+        if wanted {
+            self.logger.log(status, category, message);
+        }
+    }
+
+    /// Refuses a call: logs, enters the error state, returns Error.
+    pub fn error(&mut self, message: String) -> Status {
+        self.log(Status::Error, "logStatusError", &message);
+        self.phase = Phase::Error;
+        Status::Error
+    }
+
+    fn require(&mut self, call: &str, allowed: &[Phase]) -> Result<(), Status> {
+        if allowed.contains(&self.phase) {
+            Ok(())
+        } else {
+            let phase = self.phase;
+            Err(self.error(format!("{call} is not allowed in state {phase:?}")))
+        }
+    }
+
+    fn call(&mut self, name: &str) {
+        if self.logging_on {
+            self.log(Status::Ok, "logCalls", name);
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+        let known: Vec<&str> = M::info().log_categories.iter().map(|c| c.0).collect();
+        for c in categories {
+            if !known.contains(&c.as_str()) {
+                return self.error(format!("fmi2SetDebugLogging: unknown log category '{c}'"));
+            }
+        }
+        self.logging_on = on;
+        self.categories = if categories.is_empty() { known.iter().map(|s| s.to_string()).collect() } else { categories.to_vec() };
+        Status::Ok
+    }
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        self.call("fmi2SetupExperiment");
+        if let Err(s) = self.require("fmi2SetupExperiment", &[Phase::Instantiated]) {
+            return s;
+        }
+        if !start.is_finite() || stop.is_some_and(|t| !t.is_finite() || t < start) || tolerance.is_some_and(|t| !(t > 0.0)) {
+            return self.error(format!("fmi2SetupExperiment: bad start {start} / stop {stop:?} / tolerance {tolerance:?}"));
+        }
+        self.stop_time_s = stop;
+        self.last_successful_time_s = start;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.call("fmi2EnterInitializationMode");
+        if let Err(s) = self.require("fmi2EnterInitializationMode", &[Phase::Instantiated]) {
+            return s;
+        }
+        self.phase = Phase::InitializationMode;
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        self.call("fmi2ExitInitializationMode");
+        if let Err(s) = self.require("fmi2ExitInitializationMode", &[Phase::InitializationMode]) {
+            return s;
+        }
+        match self.model.initialize(self.last_successful_time_s) {
+            Ok(()) => {
+                self.phase = Phase::StepComplete;
+                Status::Ok
+            }
+            Err(e) => self.error(format!("fmi2ExitInitializationMode: {e}")),
+        }
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        self.call("fmi2Terminate");
+        if let Err(s) = self.require("fmi2Terminate", &[Phase::StepComplete, Phase::StepFailed]) {
+            return s;
+        }
+        self.phase = Phase::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        self.call("fmi2Reset");
+        self.model.reset();
+        self.phase = Phase::Instantiated;
+        self.stop_time_s = None;
+        self.last_successful_time_s = 0.0;
+        Status::Ok
+    }
+
+    fn variable(vr: u32, t: VarType) -> Option<&'static Variable> {
+        M::variables().iter().find(|v| v.value_reference == vr && v.var_type == t)
+    }
+
+    fn check_get(&mut self, call: &str, vrs: &[u32], t: VarType) -> Result<(), Status> {
+        self.require(call, &[Phase::InitializationMode, Phase::StepComplete, Phase::StepFailed, Phase::Terminated, Phase::Error])?;
+        if let Some(vr) = vrs.iter().find(|&&vr| Self::variable(vr, t).is_none()) {
+            return Err(self.error(format!("{call}: unknown value reference {vr}")));
+        }
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        if let Err(s) = self.check_get("fmi2GetReal", vrs, VarType::Real) {
+            return s;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.model.get_real(*vr);
+        }
+        Status::Ok
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        if let Err(s) = self.check_get("fmi2GetInteger", vrs, VarType::Integer) {
+            return s;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.model.get_integer(*vr);
+        }
+        Status::Ok
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
+        if let Err(s) = self.check_get("fmi2GetBoolean", vrs, VarType::Boolean) {
+            return s;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.model.get_boolean(*vr);
+        }
+        Status::Ok
+    }
+
+    fn check_set(&mut self, call: &str, vrs: &[u32], t: VarType) -> Result<(), Status> {
+        self.require(call, &[Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete])?;
+        let initialized = self.phase == Phase::StepComplete;
+        for &vr in vrs {
+            let Some(v) = Self::variable(vr, t) else {
+                return Err(self.error(format!("{call}: unknown value reference {vr}")));
+            };
+            if !v.settable(initialized) {
+                let why = if v.causality == super::model::Causality::Parameter { "a fixed parameter cannot be set after initialization" } else { "only inputs and parameters can be set" };
+                return Err(self.error(format!("{call}: '{}' (value reference {vr}): {why}", v.name)));
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        if let Err(s) = self.check_set("fmi2SetReal", vrs, VarType::Real) {
+            return s;
+        }
+        if let Some((vr, v)) = vrs.iter().zip(values).find(|(_, v)| !v.is_finite()) {
+            return self.error(format!("fmi2SetReal: value reference {vr} set to {v}: values must be finite"));
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            if let Err(e) = self.model.set_real(*vr, *v) {
+                return self.error(format!("fmi2SetReal: {e}"));
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        if let Err(s) = self.check_set("fmi2SetInteger", vrs, VarType::Integer) {
+            return s;
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            if let Err(e) = self.model.set_integer(*vr, *v) {
+                return self.error(format!("fmi2SetInteger: {e}"));
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+        if let Err(s) = self.check_set("fmi2SetBoolean", vrs, VarType::Boolean) {
+            return s;
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            if let Err(e) = self.model.set_boolean(*vr, *v) {
+                return self.error(format!("fmi2SetBoolean: {e}"));
+            }
+        }
+        Status::Ok
+    }
+
+    /// fmi2DoStep. A communication point that does not continue the last step is an error.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if let Err(s) = self.require("fmi2DoStep", &[Phase::StepComplete]) {
+            return s;
+        }
+        if !(h > 0.0) || !h.is_finite() {
+            return self.error(format!("fmi2DoStep: communication step size {h} must be positive and finite"));
+        }
+        let now = self.model.time_s();
+        if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(1.0) {
+            return self.error(format!("fmi2DoStep: communication point {t} s does not continue the last step, which ended at {now} s"));
+        }
+        if let Some(stop) = self.stop_time_s {
+            if t + h > stop * (1.0 + 1e-12) + 1e-12 {
+                return self.error(format!("fmi2DoStep: step to {} s passes the stop time {stop} s", t + h));
+            }
+        }
+        match self.model.do_step(h) {
+            Ok(()) => {
+                self.last_successful_time_s = self.model.time_s();
+                Status::Ok
+            }
+            Err(e) => {
+                self.log(Status::Discard, "logStatusDiscard", &format!("fmi2DoStep: {e}"));
+                self.phase = Phase::StepFailed;
+                Status::Discard
+            }
+        }
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time_s
+    }
+
+    /// Serialised state: magic, phase, last successful time, stop time, model bytes.
+    pub fn save(&mut self) -> Result<Vec<u8>, Status> {
+        if let Err(s) = self.require("fmi2GetFMUstate", &[Phase::InitializationMode, Phase::StepComplete, Phase::StepFailed, Phase::Terminated]) {
+            return Err(s);
+        }
+        let model = match self.model.save_state() {
+            Ok(b) => b,
+            Err(e) => return Err(self.error(format!("fmi2GetFMUstate: {e}"))),
+        };
+        let mut out = Vec::with_capacity(model.len() + 32);
+        out.extend_from_slice(STATE_MAGIC);
+        out.push(self.phase as u8);
+        out.extend_from_slice(&self.last_successful_time_s.to_le_bytes());
+        out.extend_from_slice(&self.stop_time_s.unwrap_or(f64::NAN).to_le_bytes());
+        out.extend_from_slice(&model);
+        Ok(out)
+    }
+
+    pub fn restore(&mut self, bytes: &[u8]) -> Status {
+        if let Err(s) = self.require("fmi2SetFMUstate", &[Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete, Phase::StepFailed, Phase::Terminated]) {
+            return s;
+        }
+        if bytes.len() < 25 || &bytes[..8] != STATE_MAGIC {
+            return self.error("fmi2SetFMUstate: not a state of this FMU".into());
+        }
+        let phase = match bytes[8] {
+            x if x == Phase::InitializationMode as u8 => Phase::InitializationMode,
+            x if x == Phase::StepComplete as u8 => Phase::StepComplete,
+            x if x == Phase::StepFailed as u8 => Phase::StepFailed,
+            x if x == Phase::Terminated as u8 => Phase::Terminated,
+            _ => return self.error("fmi2SetFMUstate: corrupt state (phase)".into()),
+        };
+        let f = |k: usize| f64::from_le_bytes(bytes[k..k + 8].try_into().unwrap_or([0; 8]));
+        let (last, stop) = (f(9), f(17));
+        if let Err(e) = self.model.restore_state(&bytes[25..]) {
+            return self.error(format!("fmi2SetFMUstate: {e}"));
+        }
+        self.phase = phase;
+        self.last_successful_time_s = last;
+        self.stop_time_s = if stop.is_nan() { None } else { Some(stop) };
+        Status::Ok
+    }
+}

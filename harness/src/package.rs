@@ -1,0 +1,152 @@
+//! `vsdeha package`: builds `vsdeha.fmu` from the release cdylib, the model description, the
+//! resources the FMU reads, and a short HTML page of its variables.
+
+use clap::Args;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use vsdeha::fmi::model::{Causality, FmuModel, VarType};
+use vsdeha::fmi::model_description::model_description;
+use vsdeha::fmi::vsdeha_model::VsdehaFmu;
+
+#[derive(Args)]
+pub struct PackageArgs {
+    /// output directory
+    #[arg(long, default_value = "out/fmu")]
+    pub out: PathBuf,
+    /// the cdylib to package (default: next to this executable, built with it)
+    #[arg(long)]
+    pub library: Option<PathBuf>,
+}
+
+/// Resource files the VSDEHA FMU reads, relative to resources/.
+const FMU_RESOURCES: &[&str] = &[
+    "vsdeha/elevon.toml",
+    "pumps/units.toml",
+    "maps/bench/selection.csv",
+    "maps/bench/speed_rpm.csv",
+    "maps/bench/efficiency.csv",
+    "maps/bench/torque_nm.csv",
+    "maps/bench/spec.json",
+    "maps/pair_3_6/selection.csv",
+    "maps/pair_3_6/speed_rpm.csv",
+    "maps/pair_3_6/efficiency.csv",
+    "maps/pair_3_6/torque_nm.csv",
+    "maps/pair_3_6/spec.json",
+    "motor/induction_motor.toml",
+    "motor/annex_b_inverter_loss_vector.csv",
+    "motor/annex_b_total_loss_vector.csv",
+];
+
+/// The cdylib next to the running executable (target/<profile>/libvsdeha.so), built first.
+///
+/// Cargo builds a dependency's `cdylib` only when that crate itself is built, not when the
+/// harness that depends on it is; so, run from a checkout, this asks cargo for it (a no-op when
+/// it is up to date), with the same profile and target directory as the running executable.
+pub fn default_library() -> Result<PathBuf, String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let dir = exe.parent().ok_or("executable has no directory")?;
+    let lib = dir.join(format!("{}vsdeha{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX));
+    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("Cargo.toml");
+    if manifest.is_file() {
+        let profile = dir.file_name().and_then(|n| n.to_str()).unwrap_or("release");
+        let target_dir = dir.parent().ok_or("executable is not in a target directory")?;
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut cmd = std::process::Command::new(cargo);
+        cmd.args(["build", "--quiet", "-p", "vsdeha-fmu", "--lib", "--manifest-path"]).arg(&manifest).arg("--target-dir").arg(target_dir);
+        match profile {
+            "release" => {
+                cmd.arg("--release");
+            }
+            "debug" => {}
+            other => {
+                cmd.args(["--profile", other]);
+            }
+        }
+        eprintln!("building the FMU library (cargo build -p vsdeha-fmu --lib, profile {profile})");
+        let status = cmd.status().map_err(|e| format!("cannot run cargo to build the FMU library: {e}"))?;
+        if !status.success() {
+            return Err("building the FMU library failed (see cargo's messages above)".into());
+        }
+    }
+    if lib.is_file() {
+        Ok(lib)
+    } else {
+        Err(format!("{} not found: build it with `cargo build --release -p vsdeha-fmu`, or pass --library", lib.display()))
+    }
+}
+
+fn platform_dir() -> &'static str {
+    match (std::env::consts::OS, std::env::consts::ARCH) {
+        ("windows", _) => "win64",
+        ("macos", _) => "darwin64",
+        _ => "linux64",
+    }
+}
+
+pub fn documentation_html() -> String {
+    let info = VsdehaFmu::info();
+    let mut rows = String::new();
+    for v in VsdehaFmu::variables() {
+        let causality = match v.causality {
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Parameter => "parameter",
+            Causality::Local => "local",
+        };
+        let t = match v.var_type {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+        };
+        let start = v.start.map(|s| format!("{s}")).unwrap_or_default();
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{causality}</td><td>{t}</td><td>{}</td><td>{start}</td><td>{}</td></tr>\n",
+            v.name,
+            v.value_reference,
+            v.unit.unwrap_or(""),
+            v.description
+        ));
+    }
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{name}</title></head><body>\n<h1>{name}</h1>\n<p>{desc}</p>\n\
+         <p>FMI 2.0 co-simulation. All quantities in SI units; display units in the model description. \
+         Communication steps of any length are divided into internal steps of <code>internal_step</code>.</p>\n\
+         <table border=\"1\" cellpadding=\"3\"><tr><th>name</th><th>value reference</th><th>causality</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n</body></html>\n",
+        name = info.model_name,
+        desc = info.description
+    )
+}
+
+/// Writes `out/vsdeha.fmu`; returns its path.
+pub fn package(resources: &Path, out: &Path, library: Option<&Path>) -> Result<PathBuf, String> {
+    let lib = match library {
+        Some(l) => l.to_owned(),
+        None => default_library()?,
+    };
+    let lib_bytes = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let path = out.join("vsdeha.fmu");
+    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let mut add = |name: &str, bytes: &[u8]| -> Result<(), String> {
+        zip.start_file(name, opts).map_err(|e| e.to_string())?;
+        zip.write_all(bytes).map_err(|e| e.to_string())
+    };
+    add("modelDescription.xml", model_description::<VsdehaFmu>().as_bytes())?;
+    add(&format!("binaries/{}/vsdeha{}", platform_dir(), std::env::consts::DLL_SUFFIX), &lib_bytes)?;
+    add("documentation/index.html", documentation_html().as_bytes())?;
+    for rel in FMU_RESOURCES {
+        let src = resources.join(rel);
+        let bytes = std::fs::read(&src).map_err(|e| format!("{}: {e}", src.display()))?;
+        add(&format!("resources/{rel}"), &bytes)?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(path)
+}
+
+pub fn run(resources: &Path, a: PackageArgs) -> Result<(), String> {
+    let path = package(resources, &a.out, a.library.as_deref())?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
