@@ -17,7 +17,6 @@ pub mod pump;
 pub mod table;
 pub mod vsdeha;
 
-
 pub use error::ModelError;
 
 /// Litres per minute in m³/s.

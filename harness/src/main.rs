@@ -1,8 +1,6 @@
 //! `vsdeha`: run bench scenarios, regenerate pump curves and maps, package the FMUs.
 
-mod bench;
-mod package;
-mod pumps;
+use vsdeha_harness::{bench, default_resources, package, pumps};
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -34,23 +32,6 @@ enum Command {
     ModelDescription,
 }
 
-/// The repository's resources directory, found from the executable or the working directory.
-pub fn default_resources() -> PathBuf {
-    let candidates = [
-        std::env::current_dir().ok().map(|d| d.join("resources")),
-        Some(
-            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-                .join("..")
-                .join("resources"),
-        ),
-    ];
-    candidates
-        .into_iter()
-        .flatten()
-        .find(|p| p.join("vsdeha").is_dir())
-        .unwrap_or_else(|| PathBuf::from("resources"))
-}
-
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let resources = cli.resources.unwrap_or_else(default_resources);
@@ -59,7 +40,12 @@ fn main() -> ExitCode {
         Command::Pumps(a) => pumps::run(&resources, a),
         Command::Package(a) => package::run(&resources, a),
         Command::ModelDescription => {
-            print!("{}", vsdeha::fmi::model_description::model_description::<vsdeha::fmi::vsdeha_model::VsdehaFmu>());
+            print!(
+                "{}",
+                vsdeha::fmi::model_description::model_description::<
+                    vsdeha::fmi::vsdeha_model::VsdehaFmu,
+                >()
+            );
             Ok(())
         }
     };

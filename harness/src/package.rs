@@ -45,14 +45,41 @@ const FMU_RESOURCES: &[&str] = &[
 pub fn default_library() -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let dir = exe.parent().ok_or("executable has no directory")?;
-    let lib = dir.join(format!("{}vsdeha{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX));
-    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("Cargo.toml");
+    // test executables live one level down, in target/<profile>/deps
+    let dir = if dir.file_name().is_some_and(|n| n == "deps") {
+        dir.parent().unwrap_or(dir)
+    } else {
+        dir
+    };
+    let lib = dir.join(format!(
+        "{}vsdeha{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ));
+    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("Cargo.toml");
     if manifest.is_file() {
-        let profile = dir.file_name().and_then(|n| n.to_str()).unwrap_or("release");
-        let target_dir = dir.parent().ok_or("executable is not in a target directory")?;
+        let profile = dir
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or("release");
+        let target_dir = dir
+            .parent()
+            .ok_or("executable is not in a target directory")?;
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let mut cmd = std::process::Command::new(cargo);
-        cmd.args(["build", "--quiet", "-p", "vsdeha-fmu", "--lib", "--manifest-path"]).arg(&manifest).arg("--target-dir").arg(target_dir);
+        cmd.args([
+            "build",
+            "--quiet",
+            "-p",
+            "vsdeha-fmu",
+            "--lib",
+            "--manifest-path",
+        ])
+        .arg(&manifest)
+        .arg("--target-dir")
+        .arg(target_dir);
         match profile {
             "release" => {
                 cmd.arg("--release");
@@ -63,7 +90,9 @@ pub fn default_library() -> Result<PathBuf, String> {
             }
         }
         eprintln!("building the FMU library (cargo build -p vsdeha-fmu --lib, profile {profile})");
-        let status = cmd.status().map_err(|e| format!("cannot run cargo to build the FMU library: {e}"))?;
+        let status = cmd
+            .status()
+            .map_err(|e| format!("cannot run cargo to build the FMU library: {e}"))?;
         if !status.success() {
             return Err("building the FMU library failed (see cargo's messages above)".into());
         }
@@ -71,7 +100,10 @@ pub fn default_library() -> Result<PathBuf, String> {
     if lib.is_file() {
         Ok(lib)
     } else {
-        Err(format!("{} not found: build it with `cargo build --release -p vsdeha-fmu`, or pass --library", lib.display()))
+        Err(format!(
+            "{} not found: build it with `cargo build --release -p vsdeha-fmu`, or pass --library",
+            lib.display()
+        ))
     }
 }
 
@@ -128,13 +160,24 @@ pub fn package(resources: &Path, out: &Path, library: Option<&Path>) -> Result<P
     let path = out.join("vsdeha.fmu");
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
     let mut add = |name: &str, bytes: &[u8]| -> Result<(), String> {
         zip.start_file(name, opts).map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())
     };
-    add("modelDescription.xml", model_description::<VsdehaFmu>().as_bytes())?;
-    add(&format!("binaries/{}/vsdeha{}", platform_dir(), std::env::consts::DLL_SUFFIX), &lib_bytes)?;
+    add(
+        "modelDescription.xml",
+        model_description::<VsdehaFmu>().as_bytes(),
+    )?;
+    add(
+        &format!(
+            "binaries/{}/vsdeha{}",
+            platform_dir(),
+            std::env::consts::DLL_SUFFIX
+        ),
+        &lib_bytes,
+    )?;
     add("documentation/index.html", documentation_html().as_bytes())?;
     for rel in FMU_RESOURCES {
         let src = resources.join(rel);

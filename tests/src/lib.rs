@@ -57,3 +57,51 @@ pub fn idle_power_w(model: MotorModelKind, suction_pa: f64) -> f64 {
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
+
+/// The packaged `vsdeha.fmu`, built once per test process from the release cdylib (which
+/// `.ci/run` builds first: cargo does not build a dependency's cdylib for tests).
+pub fn packaged_fmu() -> PathBuf {
+    static FMU: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    FMU.get_or_init(|| {
+        let exe = std::env::current_exe().expect("test executable");
+        let deps = exe.parent().expect("deps dir");
+        let profile_dir = deps.parent().expect("profile dir");
+        let lib = profile_dir.join(format!(
+            "{}vsdeha{}",
+            std::env::consts::DLL_PREFIX,
+            std::env::consts::DLL_SUFFIX
+        ));
+        assert!(
+            lib.is_file(),
+            "{} missing: run `bash .ci/run` (it builds the FMU library first)",
+            lib.display()
+        );
+        let out = profile_dir
+            .join("test-fmu")
+            .join(format!("{}", std::process::id()));
+        vsdeha_harness::package::package(&resources(), &out, Some(&lib)).expect("packaging")
+    })
+    .clone()
+}
+
+/// A copy of the packaged FMU with `edit` applied to each (name, bytes) entry; `None` drops it.
+pub fn edited_fmu(name: &str, edit: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>) -> PathBuf {
+    use std::io::{Read, Write};
+    let src = packaged_fmu();
+    let dst = src.with_file_name(format!("{name}.fmu"));
+    let mut zin = zip::ZipArchive::new(std::fs::File::open(&src).unwrap()).unwrap();
+    let mut zout = zip::ZipWriter::new(std::fs::File::create(&dst).unwrap());
+    for i in 0..zin.len() {
+        let mut f = zin.by_index(i).unwrap();
+        let entry = f.name().to_string();
+        let mut bytes = Vec::new();
+        f.read_to_end(&mut bytes).unwrap();
+        if let Some(b) = edit(&entry, bytes) {
+            zout.start_file(entry, zip::write::SimpleFileOptions::default())
+                .unwrap();
+            zout.write_all(&b).unwrap();
+        }
+    }
+    zout.finish().unwrap();
+    dst
+}

@@ -32,7 +32,14 @@ const FMI2_CO_SIMULATION: fmi2Type = 1;
 const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 const FMI2_TERMINATED: fmi2StatusKind = 3;
 
-pub type fmi2CallbackLogger = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+pub type fmi2CallbackLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
 
 #[repr(C)]
 pub struct fmi2CallbackFunctions {
@@ -63,7 +70,16 @@ impl Logger for CLogger {
         if let Some(cb) = self.callback {
             let category = c_string(category);
             let message = c_string(message);
-            unsafe { cb(self.environment, self.instance_name.as_ptr(), status as fmi2Status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) };
+            unsafe {
+                cb(
+                    self.environment,
+                    self.instance_name.as_ptr(),
+                    status as fmi2Status,
+                    category.as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                )
+            };
         }
     }
 }
@@ -90,8 +106,14 @@ unsafe fn with(c: fmi2Component, f: impl FnOnce(&mut Instance<Model>) -> fmi2Sta
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(s) => s,
         Err(p) => {
-            let what = p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_default();
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.error(format!("internal error (please report): {what}"))));
+            let what = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_default();
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                inst.error(format!("internal error (please report): {what}"))
+            }));
             ERROR
         }
     }
@@ -147,10 +169,22 @@ pub unsafe extern "C" fn fmi2Instantiate(
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
         let name = str_arg(instanceName).unwrap_or_default();
-        let (callback, environment) = if functions.is_null() { (None, std::ptr::null_mut()) } else { ((*functions).logger, (*functions).componentEnvironment) };
-        let logger = CLogger { callback, environment, instance_name: c_string(&name) };
+        let (callback, environment) = if functions.is_null() {
+            (None, std::ptr::null_mut())
+        } else {
+            ((*functions).logger, (*functions).componentEnvironment)
+        };
+        let logger = CLogger {
+            callback,
+            environment,
+            instance_name: c_string(&name),
+        };
         let fail = |logger: &CLogger, msg: &str| {
-            logger.log(Status::Error, "logStatusError", &format!("fmi2Instantiate: {msg}"));
+            logger.log(
+                Status::Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: {msg}"),
+            );
             std::ptr::null_mut()
         };
         if instanceName.is_null() {
@@ -159,19 +193,31 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if fmuType != FMI2_CO_SIMULATION {
             return fail(&logger, "this FMU supports co-simulation only");
         }
-        let Some(guid) = str_arg(fmuGUID) else { return fail(&logger, "fmuGUID is NULL") };
-        let Some(uri) = str_arg(fmuResourceLocation) else { return fail(&logger, "fmuResourceLocation is NULL") };
+        let Some(guid) = str_arg(fmuGUID) else {
+            return fail(&logger, "fmuGUID is NULL");
+        };
+        let Some(uri) = str_arg(fmuResourceLocation) else {
+            return fail(&logger, "fmuResourceLocation is NULL");
+        };
         let resources = match super::resource_uri::to_path(&uri) {
             Ok(p) => p,
             Err(e) => return fail(&logger, &e),
         };
         match Instance::<Model>::new(name, &guid, &resources, Box::new(logger), loggingOn != 0) {
             Ok(inst) => {
-                inst.log(Status::Ok, "logEvents", &format!("instantiated from {}", resources.display()));
+                inst.log(
+                    Status::Ok,
+                    "logEvents",
+                    &format!("instantiated from {}", resources.display()),
+                );
                 Box::into_raw(Box::new(inst)) as fmi2Component
             }
             Err((logger, e)) => {
-                logger.log(Status::Error, "logStatusError", &format!("fmi2Instantiate: {e}"));
+                logger.log(
+                    Status::Error,
+                    "logStatusError",
+                    &format!("fmi2Instantiate: {e}"),
+                );
                 std::ptr::null_mut()
             }
         }
@@ -182,19 +228,30 @@ pub unsafe extern "C" fn fmi2Instantiate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if !c.is_null() {
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(c as *mut Instance<Model>))));
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            drop(Box::from_raw(c as *mut Instance<Model>))
+        }));
     }
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     with(c, |i| {
-        let Some(cats) = slice(categories, nCategories) else { return i.error("fmi2SetDebugLogging: categories is NULL".into()) as fmi2Status };
+        let Some(cats) = slice(categories, nCategories) else {
+            return i.error("fmi2SetDebugLogging: categories is NULL".into()) as fmi2Status;
+        };
         let mut names = Vec::new();
         for &p in cats {
             match str_arg(p) {
                 Some(s) => names.push(s),
-                None => return i.error("fmi2SetDebugLogging: a category is NULL".into()) as fmi2Status,
+                None => {
+                    return i.error("fmi2SetDebugLogging: a category is NULL".into()) as fmi2Status
+                }
             }
         }
         status(i.set_debug_logging(loggingOn != 0, &names))
@@ -202,9 +259,20 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Bo
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
     with(c, |i| {
-        status(i.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime)))
+        status(i.setup_experiment(
+            (toleranceDefined != 0).then_some(tolerance),
+            startTime,
+            (stopTimeDefined != 0).then_some(stopTime),
+        ))
     })
 }
 
@@ -231,7 +299,12 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 macro_rules! get_fn {
     ($name:ident, $t:ty, $rust:ty, $method:ident, $conv:expr) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $t) -> fmi2Status {
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
             with(c, |i| {
                 let (Some(vrs), Some(out)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
                     return i.error(format!("{}: NULL array", stringify!($name))) as fmi2Status;
@@ -251,28 +324,50 @@ macro_rules! get_fn {
 
 get_fn!(fmi2GetReal, fmi2Real, f64, get_real, |v: f64| v);
 get_fn!(fmi2GetInteger, fmi2Integer, i32, get_integer, |v: i32| v);
-get_fn!(fmi2GetBoolean, fmi2Boolean, bool, get_boolean, |v: bool| v as fmi2Boolean);
+get_fn!(fmi2GetBoolean, fmi2Boolean, bool, get_boolean, |v: bool| v
+    as fmi2Boolean);
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     with(c, |i| {
-        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else { return i.error("fmi2SetReal: NULL array".into()) as fmi2Status };
+        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else {
+            return i.error("fmi2SetReal: NULL array".into()) as fmi2Status;
+        };
         status(i.set_real(vrs, vals))
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     with(c, |i| {
-        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else { return i.error("fmi2SetInteger: NULL array".into()) as fmi2Status };
+        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else {
+            return i.error("fmi2SetInteger: NULL array".into()) as fmi2Status;
+        };
         status(i.set_integer(vrs, vals))
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     with(c, |i| {
-        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else { return i.error("fmi2SetBoolean: NULL array".into()) as fmi2Status };
+        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else {
+            return i.error("fmi2SetBoolean: NULL array".into()) as fmi2Status;
+        };
         let vals: Vec<bool> = vals.iter().map(|&v| v != 0).collect();
         status(i.set_boolean(vrs, &vals))
     })
@@ -280,13 +375,41 @@ pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueRe
 
 /// This model has no String variables: any value reference is unknown.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *mut fmi2String) -> fmi2Status {
-    with(c, |i| if nvr == 0 { status(Status::Ok) } else { i.error(format!("fmi2GetString: unknown value reference {}", slice(vr, nvr).and_then(|v| v.first().copied()).unwrap_or(0))) as fmi2Status })
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    with(c, |i| {
+        if nvr == 0 {
+            status(Status::Ok)
+        } else {
+            i.error(format!(
+                "fmi2GetString: unknown value reference {}",
+                slice(vr, nvr).and_then(|v| v.first().copied()).unwrap_or(0)
+            )) as fmi2Status
+        }
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *const fmi2String) -> fmi2Status {
-    with(c, |i| if nvr == 0 { status(Status::Ok) } else { i.error(format!("fmi2SetString: unknown value reference {}", slice(vr, nvr).and_then(|v| v.first().copied()).unwrap_or(0))) as fmi2Status })
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
+    with(c, |i| {
+        if nvr == 0 {
+            status(Status::Ok)
+        } else {
+            i.error(format!(
+                "fmi2SetString: unknown value reference {}",
+                slice(vr, nvr).and_then(|v| v.first().copied()).unwrap_or(0)
+            )) as fmi2Status
+        }
+    })
 }
 
 #[no_mangle]
@@ -303,7 +426,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
         if !existing.is_null() && (*existing).tag == SAVED_TAG {
             (*existing).bytes = bytes;
         } else {
-            *state = Box::into_raw(Box::new(SavedState { tag: SAVED_TAG, bytes })) as fmi2FMUstate;
+            *state = Box::into_raw(Box::new(SavedState {
+                tag: SAVED_TAG,
+                bytes,
+            })) as fmi2FMUstate;
         }
         status(Status::Ok)
     })
@@ -327,7 +453,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     with(c, |i| {
         if state.is_null() {
             return i.error("fmi2FreeFMUstate: state is NULL".into()) as fmi2Status;
@@ -341,7 +470,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUs
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     with(c, |i| match (saved(state), size.is_null()) {
         (Some(s), false) => {
             *size = s.bytes.len();
@@ -352,24 +485,43 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, buffer: *mut fmi2Byte, size: usize) -> fmi2Status {
-    with(c, |i| match (saved(state), slice_mut(buffer as *mut u8, size)) {
-        (Some(s), Some(out)) if out.len() >= s.bytes.len() => {
-            out[..s.bytes.len()].copy_from_slice(&s.bytes);
-            status(Status::Ok)
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    buffer: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    with(c, |i| {
+        match (saved(state), slice_mut(buffer as *mut u8, size)) {
+            (Some(s), Some(out)) if out.len() >= s.bytes.len() => {
+                out[..s.bytes.len()].copy_from_slice(&s.bytes);
+                status(Status::Ok)
+            }
+            _ => i.error("fmi2SerializeFMUstate: bad state, or buffer too small".into())
+                as fmi2Status,
         }
-        _ => i.error("fmi2SerializeFMUstate: bad state, or buffer too small".into()) as fmi2Status,
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
-    with(c, |i| match (slice(serializedState as *const u8, size), state.is_null()) {
-        (Some(bytes), false) => {
-            *state = Box::into_raw(Box::new(SavedState { tag: SAVED_TAG, bytes: bytes.to_vec() })) as fmi2FMUstate;
-            status(Status::Ok)
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with(c, |i| {
+        match (slice(serializedState as *const u8, size), state.is_null()) {
+            (Some(bytes), false) => {
+                *state = Box::into_raw(Box::new(SavedState {
+                    tag: SAVED_TAG,
+                    bytes: bytes.to_vec(),
+                })) as fmi2FMUstate;
+                status(Status::Ok)
+            }
+            _ => i.error("fmi2DeSerializeFMUstate: NULL buffer or state pointer".into())
+                as fmi2Status,
         }
-        _ => i.error("fmi2DeSerializeFMUstate: NULL buffer or state pointer".into()) as fmi2Status,
     })
 }
 
@@ -383,73 +535,145 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with(c, |i| i.error("fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=\"false\")".into()) as fmi2Status)
+    with(c, |i| {
+        i.error(
+            "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=\"false\")"
+                .into(),
+        ) as fmi2Status
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real) -> fmi2Status {
-    with(c, |i| i.error("fmi2SetRealInputDerivatives: inputs are not interpolated (canInterpolateInputs=\"false\")".into()) as fmi2Status)
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    with(c, |i| {
+        i.error("fmi2SetRealInputDerivatives: inputs are not interpolated (canInterpolateInputs=\"false\")".into()) as fmi2Status
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> fmi2Status {
-    with(c, |i| i.error("fmi2GetRealOutputDerivatives: not provided (maxOutputDerivativeOrder=\"0\")".into()) as fmi2Status)
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    with(c, |i| {
+        i.error(
+            "fmi2GetRealOutputDerivatives: not provided (maxOutputDerivativeOrder=\"0\")".into(),
+        ) as fmi2Status
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status {
-    with(c, |i| status(i.do_step(currentCommunicationPoint, communicationStepSize)))
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    with(c, |i| {
+        status(i.do_step(currentCommunicationPoint, communicationStepSize))
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    with(c, |i| i.error("fmi2CancelStep: steps are never asynchronous here".into()) as fmi2Status)
+    with(c, |i| {
+        i.error("fmi2CancelStep: steps are never asynchronous here".into()) as fmi2Status
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
     with(c, |i| {
-        i.log(Status::Discard, "logStatusDiscard", "fmi2GetStatus: steps are never asynchronous, no status to report");
+        i.log(
+            Status::Discard,
+            "logStatusDiscard",
+            "fmi2GetStatus: steps are never asynchronous, no status to report",
+        );
         status(Status::Discard)
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     with(c, |i| {
         if kind == FMI2_LAST_SUCCESSFUL_TIME && !value.is_null() {
             *value = i.last_successful_time();
             return status(Status::Ok);
         }
-        i.log(Status::Discard, "logStatusDiscard", "fmi2GetRealStatus: only fmi2LastSuccessfulTime is available");
+        i.log(
+            Status::Discard,
+            "logStatusDiscard",
+            "fmi2GetRealStatus: only fmi2LastSuccessfulTime is available",
+        );
         status(Status::Discard)
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
     with(c, |i| {
-        i.log(Status::Discard, "logStatusDiscard", "fmi2GetIntegerStatus: no integer status is defined");
+        i.log(
+            Status::Discard,
+            "logStatusDiscard",
+            "fmi2GetIntegerStatus: no integer status is defined",
+        );
         status(Status::Discard)
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     with(c, |i| {
         if kind == FMI2_TERMINATED && !value.is_null() {
             *value = 0;
             return status(Status::Ok);
         }
-        i.log(Status::Discard, "logStatusDiscard", "fmi2GetBooleanStatus: only fmi2Terminated is available");
+        i.log(
+            Status::Discard,
+            "logStatusDiscard",
+            "fmi2GetBooleanStatus: only fmi2Terminated is available",
+        );
         status(Status::Discard)
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     with(c, |i| {
-        i.log(Status::Discard, "logStatusDiscard", "fmi2GetStringStatus: no string status is defined (steps are never pending)");
+        i.log(
+            Status::Discard,
+            "logStatusDiscard",
+            "fmi2GetStringStatus: no string status is defined (steps are never pending)",
+        );
         status(Status::Discard)
     })
 }

@@ -47,10 +47,19 @@ pub struct Instance<M: FmuModel> {
 const STATE_MAGIC: &[u8; 8] = b"VSDEHA01";
 
 impl<M: FmuModel> Instance<M> {
-    pub fn new(name: String, guid: &str, resources: &std::path::Path, logger: Box<dyn Logger>, logging_on: bool) -> Result<Self, (Box<dyn Logger>, String)> {
+    pub fn new(
+        name: String,
+        guid: &str,
+        resources: &std::path::Path,
+        logger: Box<dyn Logger>,
+        logging_on: bool,
+    ) -> Result<Self, (Box<dyn Logger>, String)> {
         let info = M::info();
         if guid != info.guid {
-            return Err((logger, format!("GUID '{guid}' does not match this FMU's '{}'", info.guid)));
+            return Err((
+                logger,
+                format!("GUID '{guid}' does not match this FMU's '{}'", info.guid),
+            ));
         }
         match M::instantiate(resources) {
             Ok(model) => Ok(Instance {
@@ -59,7 +68,11 @@ impl<M: FmuModel> Instance<M> {
                 model,
                 logger,
                 logging_on,
-                categories: info.log_categories.iter().map(|c| c.0.to_string()).collect(),
+                categories: info
+                    .log_categories
+                    .iter()
+                    .map(|c| c.0.to_string())
+                    .collect(),
                 stop_time_s: None,
                 last_successful_time_s: 0.0,
             }),
@@ -69,7 +82,9 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn log(&self, status: Status, category: &str, message: &str) {
         // errors are always reported; the rest only with logging on and the category enabled
-        let wanted = status == Status::Error || status == Status::Fatal || (self.logging_on && self.categories.iter().any(|c| c == category));
+        let wanted = status == Status::Error
+            || status == Status::Fatal
+            || (self.logging_on && self.categories.iter().any(|c| c == category));
         if wanted {
             self.logger.log(status, category, message);
         }
@@ -105,17 +120,31 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         self.logging_on = on;
-        self.categories = if categories.is_empty() { known.iter().map(|s| s.to_string()).collect() } else { categories.to_vec() };
+        self.categories = if categories.is_empty() {
+            known.iter().map(|s| s.to_string()).collect()
+        } else {
+            categories.to_vec()
+        };
         Status::Ok
     }
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
         self.call("fmi2SetupExperiment");
         if let Err(s) = self.require("fmi2SetupExperiment", &[Phase::Instantiated]) {
             return s;
         }
-        if !start.is_finite() || stop.is_some_and(|t| !t.is_finite() || t < start) || tolerance.is_some_and(|t| !(t > 0.0)) {
-            return self.error(format!("fmi2SetupExperiment: bad start {start} / stop {stop:?} / tolerance {tolerance:?}"));
+        if !start.is_finite()
+            || stop.is_some_and(|t| !t.is_finite() || t < start)
+            || tolerance.is_some_and(|t| !(t > 0.0))
+        {
+            return self.error(format!(
+                "fmi2SetupExperiment: bad start {start} / stop {stop:?} / tolerance {tolerance:?}"
+            ));
         }
         self.stop_time_s = stop;
         self.last_successful_time_s = start;
@@ -164,11 +193,22 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn variable(vr: u32, t: VarType) -> Option<&'static Variable> {
-        M::variables().iter().find(|v| v.value_reference == vr && v.var_type == t)
+        M::variables()
+            .iter()
+            .find(|v| v.value_reference == vr && v.var_type == t)
     }
 
     fn check_get(&mut self, call: &str, vrs: &[u32], t: VarType) -> Result<(), Status> {
-        self.require(call, &[Phase::InitializationMode, Phase::StepComplete, Phase::StepFailed, Phase::Terminated, Phase::Error])?;
+        self.require(
+            call,
+            &[
+                Phase::InitializationMode,
+                Phase::StepComplete,
+                Phase::StepFailed,
+                Phase::Terminated,
+                Phase::Error,
+            ],
+        )?;
         if let Some(vr) = vrs.iter().find(|&&vr| Self::variable(vr, t).is_none()) {
             return Err(self.error(format!("{call}: unknown value reference {vr}")));
         }
@@ -206,15 +246,29 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn check_set(&mut self, call: &str, vrs: &[u32], t: VarType) -> Result<(), Status> {
-        self.require(call, &[Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete])?;
+        self.require(
+            call,
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepComplete,
+            ],
+        )?;
         let initialized = self.phase == Phase::StepComplete;
         for &vr in vrs {
             let Some(v) = Self::variable(vr, t) else {
                 return Err(self.error(format!("{call}: unknown value reference {vr}")));
             };
             if !v.settable(initialized) {
-                let why = if v.causality == super::model::Causality::Parameter { "a fixed parameter cannot be set after initialization" } else { "only inputs and parameters can be set" };
-                return Err(self.error(format!("{call}: '{}' (value reference {vr}): {why}", v.name)));
+                let why = if v.causality == super::model::Causality::Parameter {
+                    "a fixed parameter cannot be set after initialization"
+                } else {
+                    "only inputs and parameters can be set"
+                };
+                return Err(self.error(format!(
+                    "{call}: '{}' (value reference {vr}): {why}",
+                    v.name
+                )));
             }
         }
         Ok(())
@@ -225,7 +279,9 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         if let Some((vr, v)) = vrs.iter().zip(values).find(|(_, v)| !v.is_finite()) {
-            return self.error(format!("fmi2SetReal: value reference {vr} set to {v}: values must be finite"));
+            return self.error(format!(
+                "fmi2SetReal: value reference {vr} set to {v}: values must be finite"
+            ));
         }
         for (vr, v) in vrs.iter().zip(values) {
             if let Err(e) = self.model.set_real(*vr, *v) {
@@ -265,7 +321,9 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         if !(h > 0.0) || !h.is_finite() {
-            return self.error(format!("fmi2DoStep: communication step size {h} must be positive and finite"));
+            return self.error(format!(
+                "fmi2DoStep: communication step size {h} must be positive and finite"
+            ));
         }
         let now = self.model.time_s();
         if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(1.0) {
@@ -273,7 +331,10 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(stop) = self.stop_time_s {
             if t + h > stop * (1.0 + 1e-12) + 1e-12 {
-                return self.error(format!("fmi2DoStep: step to {} s passes the stop time {stop} s", t + h));
+                return self.error(format!(
+                    "fmi2DoStep: step to {} s passes the stop time {stop} s",
+                    t + h
+                ));
             }
         }
         match self.model.do_step(h) {
@@ -282,7 +343,11 @@ impl<M: FmuModel> Instance<M> {
                 Status::Ok
             }
             Err(e) => {
-                self.log(Status::Discard, "logStatusDiscard", &format!("fmi2DoStep: {e}"));
+                self.log(
+                    Status::Discard,
+                    "logStatusDiscard",
+                    &format!("fmi2DoStep: {e}"),
+                );
                 self.phase = Phase::StepFailed;
                 Status::Discard
             }
@@ -295,7 +360,15 @@ impl<M: FmuModel> Instance<M> {
 
     /// Serialised state: magic, phase, last successful time, stop time, model bytes.
     pub fn save(&mut self) -> Result<Vec<u8>, Status> {
-        if let Err(s) = self.require("fmi2GetFMUstate", &[Phase::InitializationMode, Phase::StepComplete, Phase::StepFailed, Phase::Terminated]) {
+        if let Err(s) = self.require(
+            "fmi2GetFMUstate",
+            &[
+                Phase::InitializationMode,
+                Phase::StepComplete,
+                Phase::StepFailed,
+                Phase::Terminated,
+            ],
+        ) {
             return Err(s);
         }
         let model = match self.model.save_state() {
@@ -312,7 +385,16 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn restore(&mut self, bytes: &[u8]) -> Status {
-        if let Err(s) = self.require("fmi2SetFMUstate", &[Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete, Phase::StepFailed, Phase::Terminated]) {
+        if let Err(s) = self.require(
+            "fmi2SetFMUstate",
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepComplete,
+                Phase::StepFailed,
+                Phase::Terminated,
+            ],
+        ) {
             return s;
         }
         if bytes.len() < 25 || &bytes[..8] != STATE_MAGIC {

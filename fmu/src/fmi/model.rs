@@ -50,7 +50,13 @@ pub struct Variable {
 }
 
 impl Variable {
-    pub const fn real(name: &'static str, vr: u32, causality: Causality, unit: &'static str, description: &'static str) -> Self {
+    pub const fn real(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
         let (variability, initial) = match causality {
             Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
             Causality::Input => (Variability::Continuous, None),
@@ -72,16 +78,34 @@ impl Variable {
         }
     }
 
-    pub const fn integer(name: &'static str, vr: u32, causality: Causality, description: &'static str) -> Self {
+    pub const fn integer(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        description: &'static str,
+    ) -> Self {
         let (variability, initial) = match causality {
             Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
             _ => (Variability::Discrete, None),
         };
-        Variable { var_type: VarType::Integer, variability, initial, ..Self::real(name, vr, causality, "", description) }
+        Variable {
+            var_type: VarType::Integer,
+            variability,
+            initial,
+            ..Self::real(name, vr, causality, "", description)
+        }
     }
 
-    pub const fn boolean(name: &'static str, vr: u32, causality: Causality, description: &'static str) -> Self {
-        Variable { var_type: VarType::Boolean, ..Self::integer(name, vr, causality, description) }
+    pub const fn boolean(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            var_type: VarType::Boolean,
+            ..Self::integer(name, vr, causality, description)
+        }
     }
 
     pub const fn start(mut self, v: f64) -> Self {

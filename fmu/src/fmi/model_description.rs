@@ -6,7 +6,10 @@ use super::model::{Causality, FmuModel, Initial, VarType, Variability};
 use std::fmt::Write;
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// Shortest decimal that reads back to the same f64.
@@ -35,7 +38,13 @@ pub fn model_description<M: FmuModel>() -> String {
     let _ = writeln!(x, "  <UnitDefinitions>");
     for u in info.units {
         let mut base = String::new();
-        for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("rad", u.rad)] {
+        for (k, e) in [
+            ("kg", u.kg),
+            ("m", u.m),
+            ("s", u.s),
+            ("A", u.a),
+            ("rad", u.rad),
+        ] {
             if e != 0 {
                 let _ = write!(base, r#" {k}="{e}""#);
             }
@@ -43,14 +52,24 @@ pub fn model_description<M: FmuModel>() -> String {
         let _ = writeln!(x, r#"    <Unit name="{}">"#, esc(u.name));
         let _ = writeln!(x, "      <BaseUnit{base}/>");
         for (name, factor) in u.display {
-            let _ = writeln!(x, r#"      <DisplayUnit name="{}" factor="{}"/>"#, esc(name), num(*factor));
+            let _ = writeln!(
+                x,
+                r#"      <DisplayUnit name="{}" factor="{}"/>"#,
+                esc(name),
+                num(*factor)
+            );
         }
         let _ = writeln!(x, "    </Unit>");
     }
     let _ = writeln!(x, "  </UnitDefinitions>");
     let _ = writeln!(x, "  <LogCategories>");
     for (name, d) in info.log_categories {
-        let _ = writeln!(x, r#"    <Category name="{}" description="{}"/>"#, esc(name), esc(d));
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{}" description="{}"/>"#,
+            esc(name),
+            esc(d)
+        );
     }
     let _ = writeln!(x, "  </LogCategories>");
     let _ = writeln!(
@@ -98,7 +117,13 @@ pub fn model_description<M: FmuModel>() -> String {
         if let Some(d) = v.display_unit {
             let _ = write!(attrs, r#" displayUnit="{}""#, esc(d));
         }
-        let bound = |m: f64| if v.var_type == VarType::Integer { format!("{}", m as i64) } else { num(m) };
+        let bound = |m: f64| {
+            if v.var_type == VarType::Integer {
+                format!("{}", m as i64)
+            } else {
+                num(m)
+            }
+        };
         if let Some(m) = v.min {
             let _ = write!(attrs, r#" min="{}""#, bound(m));
         }

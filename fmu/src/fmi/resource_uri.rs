@@ -4,7 +4,9 @@
 use std::path::PathBuf;
 
 pub fn to_path(uri: &str) -> Result<PathBuf, String> {
-    let rest = uri.strip_prefix("file:").ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
+    let rest = uri
+        .strip_prefix("file:")
+        .ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
     let path = if let Some(after) = rest.strip_prefix("//") {
         // authority: empty or localhost
         let (host, p) = match after.find('/') {
@@ -12,13 +14,16 @@ pub fn to_path(uri: &str) -> Result<PathBuf, String> {
             None => (after, ""),
         };
         if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return Err(format!("resource location '{uri}' names a remote host '{host}'"));
+            return Err(format!(
+                "resource location '{uri}' names a remote host '{host}'"
+            ));
         }
         p
     } else {
         rest
     };
-    let decoded = percent_decode(path).ok_or_else(|| format!("resource location '{uri}' has a bad percent escape"))?;
+    let decoded = percent_decode(path)
+        .ok_or_else(|| format!("resource location '{uri}' has a bad percent escape"))?;
     if decoded.is_empty() {
         return Err(format!("resource location '{uri}' has no path"));
     }
@@ -48,9 +53,15 @@ mod tests {
 
     #[test]
     fn accepts_the_uri_forms_importers_send() {
-        assert_eq!(to_path("file:///tmp/a%20b/resources").unwrap(), PathBuf::from("/tmp/a b/resources"));
+        assert_eq!(
+            to_path("file:///tmp/a%20b/resources").unwrap(),
+            PathBuf::from("/tmp/a b/resources")
+        );
         assert_eq!(to_path("file:/tmp/x").unwrap(), PathBuf::from("/tmp/x"));
-        assert_eq!(to_path("file://localhost/tmp/x/").unwrap(), PathBuf::from("/tmp/x/"));
+        assert_eq!(
+            to_path("file://localhost/tmp/x/").unwrap(),
+            PathBuf::from("/tmp/x/")
+        );
         assert!(to_path("http://example.org/x").is_err());
         assert!(to_path("file://server/x").is_err());
         assert!(to_path("file:///bad%zz").is_err());

@@ -53,20 +53,132 @@ pub mod vr {
 }
 
 const UNITS: &[UnitDef] = &[
-    UnitDef { name: "rad", kg: 0, m: 0, s: 0, a: 0, rad: 1, display: &[("deg", 57.29577951308232)] },
-    UnitDef { name: "rad/s", kg: 0, m: 0, s: -1, a: 0, rad: 1, display: &[("rpm", 9.549296585513721), ("deg/s", 57.29577951308232)] },
-    UnitDef { name: "m", kg: 0, m: 1, s: 0, a: 0, rad: 0, display: &[("mm", 1000.0)] },
-    UnitDef { name: "m/s", kg: 0, m: 1, s: -1, a: 0, rad: 0, display: &[("mm/s", 1000.0)] },
-    UnitDef { name: "m/rad", kg: 0, m: 1, s: 0, a: 0, rad: -1, display: &[("mm/deg", 17.453292519943297)] },
-    UnitDef { name: "Pa", kg: 1, m: -1, s: -2, a: 0, rad: 0, display: &[("bar", 1.0e-5), ("MPa", 1.0e-6)] },
-    UnitDef { name: "m3/s", kg: 0, m: 3, s: -1, a: 0, rad: 0, display: &[("L/min", 60000.0)] },
-    UnitDef { name: "m2/s", kg: 0, m: 2, s: -1, a: 0, rad: 0, display: &[] },
-    UnitDef { name: "N.m", kg: 1, m: 2, s: -2, a: 0, rad: 0, display: &[] },
-    UnitDef { name: "W", kg: 1, m: 2, s: -3, a: 0, rad: 0, display: &[("kW", 1.0e-3)] },
-    UnitDef { name: "J", kg: 1, m: 2, s: -2, a: 0, rad: 0, display: &[("kJ", 1.0e-3)] },
-    UnitDef { name: "kg", kg: 1, m: 0, s: 0, a: 0, rad: 0, display: &[] },
-    UnitDef { name: "s", kg: 0, m: 0, s: 1, a: 0, rad: 0, display: &[("ms", 1000.0)] },
-    UnitDef { name: "1/s", kg: 0, m: 0, s: -1, a: 0, rad: 0, display: &[] },
+    UnitDef {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        a: 0,
+        rad: 1,
+        display: &[("deg", 57.29577951308232)],
+    },
+    UnitDef {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        a: 0,
+        rad: 1,
+        display: &[("rpm", 9.549296585513721), ("deg/s", 57.29577951308232)],
+    },
+    UnitDef {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        a: 0,
+        rad: 0,
+        display: &[("mm", 1000.0)],
+    },
+    UnitDef {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        a: 0,
+        rad: 0,
+        display: &[("mm/s", 1000.0)],
+    },
+    UnitDef {
+        name: "m/rad",
+        kg: 0,
+        m: 1,
+        s: 0,
+        a: 0,
+        rad: -1,
+        display: &[("mm/deg", 17.453292519943297)],
+    },
+    UnitDef {
+        name: "Pa",
+        kg: 1,
+        m: -1,
+        s: -2,
+        a: 0,
+        rad: 0,
+        display: &[("bar", 1.0e-5), ("MPa", 1.0e-6)],
+    },
+    UnitDef {
+        name: "m3/s",
+        kg: 0,
+        m: 3,
+        s: -1,
+        a: 0,
+        rad: 0,
+        display: &[("L/min", 60000.0)],
+    },
+    UnitDef {
+        name: "m2/s",
+        kg: 0,
+        m: 2,
+        s: -1,
+        a: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        a: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "W",
+        kg: 1,
+        m: 2,
+        s: -3,
+        a: 0,
+        rad: 0,
+        display: &[("kW", 1.0e-3)],
+    },
+    UnitDef {
+        name: "J",
+        kg: 1,
+        m: 2,
+        s: -2,
+        a: 0,
+        rad: 0,
+        display: &[("kJ", 1.0e-3)],
+    },
+    UnitDef {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        a: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        a: 0,
+        rad: 0,
+        display: &[("ms", 1000.0)],
+    },
+    UnitDef {
+        name: "1/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        a: 0,
+        rad: 0,
+        display: &[],
+    },
 ];
 
 static INFO: ModelInfo = ModelInfo {
@@ -149,7 +261,13 @@ pub struct Parameters {
 
 impl Parameters {
     fn defaults() -> Self {
-        let start = |r: u32| all_variables().iter().find(|v| v.value_reference == r).and_then(|v| v.start).unwrap_or(0.0);
+        let start = |r: u32| {
+            all_variables()
+                .iter()
+                .find(|v| v.value_reference == r)
+                .and_then(|v| v.start)
+                .unwrap_or(0.0)
+        };
         Parameters {
             kinematics: SurfaceKinematics {
                 lever_arm_m: start(vr::LEVER_ARM),
@@ -190,11 +308,15 @@ pub struct VsdehaFmu {
 }
 
 /// The unit names and maps of the two pump configurations.
-const PUMP_SETS: [(&[&str], &str); 2] = [(&["p1_2.5", "p2_4", "p3_6"], "maps/bench"), (&["u_3", "p3_6"], "maps/pair_3_6")];
+const PUMP_SETS: [(&[&str], &str); 2] = [
+    (&["p1_2.5", "p2_4", "p3_6"], "maps/bench"),
+    (&["u_3", "p3_6"], "maps/pair_3_6"),
+];
 
 impl VsdehaFmu {
     pub fn load(resources: &Path) -> Result<Self, String> {
-        let config = VsdehaConfig::load(&resources.join("vsdeha/elevon.toml")).map_err(|e| e.to_string())?;
+        let config =
+            VsdehaConfig::load(&resources.join("vsdeha/elevon.toml")).map_err(|e| e.to_string())?;
         let load_set = |k: usize| -> Result<VsdehaData, String> {
             let mut c = config.clone();
             c.pump.units = PUMP_SETS[k].0.iter().map(|s| s.to_string()).collect();
@@ -225,7 +347,11 @@ impl VsdehaFmu {
         let k = p.pump_configuration.clamp(0, 1) as usize;
         c.pump.units = PUMP_SETS[k].0.iter().map(|s| s.to_string()).collect();
         c.pump.maps_dir = PUMP_SETS[k].1.to_string();
-        c.motor.model = if p.motor_model == 0 { MotorModelKind::Reduced } else { MotorModelKind::Dq };
+        c.motor.model = if p.motor_model == 0 {
+            MotorModelKind::Reduced
+        } else {
+            MotorModelKind::Dq
+        };
         c.control.position.kp = p.kp;
         c.control.position.ki_per_s = p.ki;
         c.control.position.flow_gain_m2_s = p.flow_gain;
@@ -238,7 +364,10 @@ impl VsdehaFmu {
         let cfg = self.effective_config();
         cfg.validate()?;
         let k = &self.parameters.kinematics;
-        if k.neutral_position_m + k.lever_arm_m * k.max_deflection_rad > cfg.cylinder.stroke_m + 1e-12 || k.neutral_position_m + k.lever_arm_m * k.min_deflection_rad < -1e-12 {
+        if k.neutral_position_m + k.lever_arm_m * k.max_deflection_rad
+            > cfg.cylinder.stroke_m + 1e-12
+            || k.neutral_position_m + k.lever_arm_m * k.min_deflection_rad < -1e-12
+        {
             return Err(format!(
                 "the surface limits need rod travel {:.4}…{:.4} m, outside the {} m stroke",
                 k.neutral_position_m + k.lever_arm_m * k.min_deflection_rad,
@@ -251,7 +380,12 @@ impl VsdehaFmu {
         }
         let data = &self.data[self.parameters.pump_configuration.clamp(0, 1) as usize];
         let x0 = k.rod_reference(0.0);
-        Ok(Vsdeha::new_loaded(cfg, data, x0, k.rod_force(self.hinge_moment_nm)))
+        Ok(Vsdeha::new_loaded(
+            cfg,
+            data,
+            x0,
+            k.rod_force(self.hinge_moment_nm),
+        ))
     }
 
     /// The actuator, built from the present parameters if not yet initialised (outputs during
@@ -310,7 +444,9 @@ impl FmuModel for VsdehaFmu {
             _ => {}
         }
         let k = self.parameters.kinematics;
-        let Some(a) = self.actuator() else { return f64::NAN };
+        let Some(a) = self.actuator() else {
+            return f64::NAN;
+        };
         let s = &a.state;
         let e = &s.energy;
         match r {
@@ -340,15 +476,22 @@ impl FmuModel for VsdehaFmu {
         match r {
             vr::PUMP_CONFIGURATION => self.parameters.pump_configuration,
             vr::MOTOR_MODEL => self.parameters.motor_model,
-            vr::ACTIVE_UNITS => self.actuator().map(|a| a.active_units() as i32).unwrap_or(0),
+            vr::ACTIVE_UNITS => self
+                .actuator()
+                .map(|a| a.active_units() as i32)
+                .unwrap_or(0),
             _ => 0,
         }
     }
 
     fn get_boolean(&mut self, r: u32) -> bool {
-        let Some(a) = self.actuator() else { return false };
+        let Some(a) = self.actuator() else {
+            return false;
+        };
         match r {
-            vr::VALVE_SUPPLY_EXTEND..=vr::VALVE_BRAKE_RETRACT => a.state.manifold_command[(r - vr::VALVE_SUPPLY_EXTEND) as usize],
+            vr::VALVE_SUPPLY_EXTEND..=vr::VALVE_BRAKE_RETRACT => {
+                a.state.manifold_command[(r - vr::VALVE_SUPPLY_EXTEND) as usize]
+            }
             vr::ASSISTIVE_LOAD => a.state.assistive,
             vr::LOCKER => a.locked(),
             _ => false,
@@ -359,7 +502,10 @@ impl FmuModel for VsdehaFmu {
         let var = all_variables().iter().find(|x| x.value_reference == r);
         if let Some(var) = var {
             if var.min.is_some_and(|m| v < m) || var.max.is_some_and(|m| v > m) {
-                return Err(format!("'{}' = {v} is outside [{:?}, {:?}]", var.name, var.min, var.max));
+                return Err(format!(
+                    "'{}' = {v} is outside [{:?}, {:?}]",
+                    var.name, var.min, var.max
+                ));
             }
         }
         let p = &mut self.parameters;
@@ -410,14 +556,20 @@ impl FmuModel for VsdehaFmu {
         let a = self.actuator.as_mut().ok_or("not initialised")?;
         a.advance(h, &input);
         let s = &a.state;
-        if !(s.position_m.is_finite() && s.extend_pressure_pa.is_finite() && s.energy.electrical_j().is_finite()) {
+        if !(s.position_m.is_finite()
+            && s.extend_pressure_pa.is_finite()
+            && s.energy.electrical_j().is_finite())
+        {
             return Err(format!("the solution diverged at t = {} s", s.time_s));
         }
         Ok(())
     }
 
     fn time_s(&self) -> f64 {
-        self.actuator.as_ref().map(|a| a.state.time_s).unwrap_or(0.0)
+        self.actuator
+            .as_ref()
+            .map(|a| a.state.time_s)
+            .unwrap_or(0.0)
     }
 
     fn save_state(&self) -> Result<Vec<u8>, String> {
@@ -425,13 +577,18 @@ impl FmuModel for VsdehaFmu {
             parameters: self.parameters,
             inputs: [self.deflection_command_rad, self.hinge_moment_nm],
             initialized: self.initialized,
-            actuator: if self.initialized { self.actuator.as_ref().map(|a| a.state.clone()) } else { None },
+            actuator: if self.initialized {
+                self.actuator.as_ref().map(|a| a.state.clone())
+            } else {
+                None
+            },
         };
         serde_json::to_vec(&saved).map_err(|e| e.to_string())
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let saved: Saved = serde_json::from_slice(bytes).map_err(|e| format!("corrupt state: {e}"))?;
+        let saved: Saved =
+            serde_json::from_slice(bytes).map_err(|e| format!("corrupt state: {e}"))?;
         self.parameters = saved.parameters;
         self.deflection_command_rad = saved.inputs[0];
         self.hinge_moment_nm = saved.inputs[1];

@@ -1,0 +1,24 @@
+//! The `vsdeha` command's library: bench runs, pump maps, FMU packaging.
+
+pub mod bench;
+pub mod package;
+pub mod pumps;
+
+use std::path::PathBuf;
+
+/// The repository's resources directory, found from the working directory or the source tree.
+pub fn default_resources() -> PathBuf {
+    let candidates = [
+        std::env::current_dir().ok().map(|d| d.join("resources")),
+        Some(
+            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join("..")
+                .join("resources"),
+        ),
+    ];
+    candidates
+        .into_iter()
+        .flatten()
+        .find(|p| p.join("vsdeha").is_dir())
+        .unwrap_or_else(|| PathBuf::from("resources"))
+}
