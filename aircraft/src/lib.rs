@@ -1,1 +1,23 @@
-//! ADMIRE-like delta-canard aircraft (issue: aircraft and roll-turn harness). Not built yet.
+//! An ADMIRE-like delta-canard fighter (public FOI ADMIRE 4.1 facts, SPEC §7) for actuator
+//! studies: six-degree-of-freedom rigid body, ISA atmosphere, engine with a lag, an
+//! aerodynamic model of our own from the public derivatives, surface hinge moments, a trim
+//! routine, and an ADMIRE-style flight-control system. Data in `resources/aircraft/*.toml`.
+
+pub mod aero;
+pub mod atmosphere;
+pub mod data;
+pub mod engine;
+pub mod fcs;
+pub mod flight;
+pub mod ideal_actuator;
+pub mod rigid_body;
+pub mod scenario;
+pub mod simulation;
+pub mod surfaces;
+pub mod trim;
+
+pub use data::AircraftData;
+pub use surfaces::{Surface, Surfaces};
+
+/// Standard gravity, m/s².
+pub const G: f64 = 9.80665;

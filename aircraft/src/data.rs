@@ -1,0 +1,140 @@
+//! Aircraft data file (`resources/aircraft/admire.toml`): every number with its unit in its name.
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MassData {
+    pub mass_kg: f64,
+    pub ixx_kg_m2: f64,
+    pub iyy_kg_m2: f64,
+    pub izz_kg_m2: f64,
+    pub ixz_kg_m2: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Geometry {
+    pub wing_area_m2: f64,
+    pub span_m: f64,
+    pub mean_chord_m: f64,
+}
+
+/// Force and moment derivatives of one surface, per radian of its own deflection (left
+/// surfaces; the right ones mirror Cl, Cn and CY).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceDerivatives {
+    pub cn_per_rad: f64,
+    pub cm_per_rad: f64,
+    pub cl_per_rad: f64,
+    pub cyaw_per_rad: f64,
+    #[serde(default)]
+    pub cy_per_rad: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Aero {
+    /// normal-force (lift) coefficient: CL = cl0 + cl_alpha·α + Σ surface CN
+    pub cl0: f64,
+    pub cl_alpha_per_rad: f64,
+    pub cd0: f64,
+    /// induced drag factor: CD = cd0 + k·CL²
+    pub cd_induced_k: f64,
+    pub cm0: f64,
+    pub cm_alpha_per_rad: f64,
+    /// pitch damping per q·c̄/2V
+    pub cm_q: f64,
+    pub cy_beta_per_rad: f64,
+    pub cl_beta_per_rad: f64,
+    pub cl_p: f64,
+    pub cl_r: f64,
+    pub cn_beta_per_rad: f64,
+    pub cn_r: f64,
+    pub cn_p: f64,
+    pub canard: SurfaceDerivatives,
+    pub outer_elevon: SurfaceDerivatives,
+    pub inner_elevon: SurfaceDerivatives,
+    pub rudder: SurfaceDerivatives,
+    /// roll moment of antisymmetric outer elevons, saturating: [deflection deg, Cl] (SPEC §7)
+    pub outer_elevon_roll_table: Vec<[f64; 2]>,
+}
+
+/// Surface limits and hinge-moment model Ch = ch0 + ch_alpha·α + ch_delta·δ; the hinge moment
+/// opposing positive deflection is −Ch·q·S·c.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceData {
+    pub min_deg: f64,
+    pub max_deg: f64,
+    pub rate_limit_deg_s: f64,
+    pub area_m2: f64,
+    pub chord_m: f64,
+    pub ch0: f64,
+    pub ch_alpha_per_rad: f64,
+    pub ch_delta_per_rad: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfacesData {
+    pub canard: SurfaceData,
+    pub inner_elevon: SurfaceData,
+    pub outer_elevon: SurfaceData,
+    pub rudder: SurfaceData,
+    pub leading_edge_flap: SurfaceData,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EngineData {
+    pub max_thrust_n: f64,
+    pub time_constant_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IdealActuatorData {
+    /// first-order bandwidth, rad/s (ADMIRE: 20)
+    pub bandwidth_rad_s: f64,
+    /// computation delay in front, s (ADMIRE: 0.02)
+    pub delay_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AircraftData {
+    pub name: String,
+    pub mass: MassData,
+    pub geometry: Geometry,
+    pub aero: Aero,
+    pub surfaces: SurfacesData,
+    pub engine: EngineData,
+    pub ideal_actuator: IdealActuatorData,
+}
+
+impl AircraftData {
+    pub fn load(path: &Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        toml::from_str(&text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
+                .unwrap_or(0);
+            format!("{}: line {line}: {}", path.display(), e.message())
+        })
+    }
+
+    pub fn surface(&self, s: crate::Surface) -> &SurfaceData {
+        use crate::Surface::*;
+        match s {
+            LeftCanard | RightCanard => &self.surfaces.canard,
+            LeftOuterElevon | RightOuterElevon => &self.surfaces.outer_elevon,
+            LeftInnerElevon | RightInnerElevon => &self.surfaces.inner_elevon,
+            Rudder => &self.surfaces.rudder,
+            LeadingEdgeFlap => &self.surfaces.leading_edge_flap,
+        }
+    }
+}

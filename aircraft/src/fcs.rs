@@ -1,0 +1,158 @@
+//! An ADMIRE-style flight-control system: wind-axis roll-rate command, pitch-rate command (low
+//! Mach), sideslip and yaw damping, and the control allocation to canards, elevon pairs (inner
+//! and outer on one side move together) and rudder. Gains are placed on the aircraft's own
+//! linearisation at the trim point, so they follow the data file.
+
+use crate::data::AircraftData;
+use crate::simulation::{Aircraft, Observation};
+use crate::surfaces::{Surface, Surfaces};
+use crate::trim::Trim;
+use nalgebra::Vector3;
+
+/// Surface commands from symmetric (pitch), antisymmetric (roll) elevon and rudder deflections:
+/// elevons on the left get sym + anti, on the right sym − anti; canards −ratio·sym (trailing
+/// edge up where the elevons go down: both pitch the nose the same way).
+pub fn allocate(symmetric: f64, antisymmetric: f64, rudder: f64, canard_ratio: f64) -> Surfaces {
+    let mut d = Surfaces::default();
+    d.set(Surface::LeftOuterElevon, symmetric + antisymmetric);
+    d.set(Surface::LeftInnerElevon, symmetric + antisymmetric);
+    d.set(Surface::RightInnerElevon, symmetric - antisymmetric);
+    d.set(Surface::RightOuterElevon, symmetric - antisymmetric);
+    d.set(Surface::LeftCanard, -canard_ratio * symmetric);
+    d.set(Surface::RightCanard, -canard_ratio * symmetric);
+    d.set(Surface::Rudder, rudder);
+    d
+}
+
+/// Pilot commands to the FCS.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PilotCommand {
+    /// wind-axis roll rate, rad/s
+    pub roll_rate_rad_s: f64,
+    /// body pitch rate, rad/s
+    pub pitch_rate_rad_s: f64,
+    pub throttle: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct FlightControl {
+    pub canard_ratio: f64,
+    trim_alpha: f64,
+    trim_surface: f64,
+    k_alpha: f64,
+    k_q: f64,
+    k_q_integral: f64,
+    k_roll: f64,
+    k_roll_ff: f64,
+    k_yaw_rate: f64,
+    k_beta: f64,
+    k_beta_integral: f64,
+    q_integral: f64,
+    beta_integral: f64,
+    airspeed: f64,
+}
+
+/// Short-period and roll derivatives at the trim point, by finite differences of the model.
+#[derive(Debug, Clone, Copy)]
+pub struct Derivatives {
+    pub z_alpha: f64,
+    pub m_alpha: f64,
+    pub m_q: f64,
+    pub m_delta: f64,
+    pub l_p: f64,
+    pub l_delta: f64,
+}
+
+pub fn linearise(data: &AircraftData, t: &Trim, canard_ratio: f64) -> Derivatives {
+    let base = t.state;
+    let thrust = t.throttle * data.engine.max_thrust_n;
+    let loads = |s: &crate::rigid_body::RigidState, sym: f64, anti: f64| {
+        Aircraft::loads(
+            data,
+            s,
+            &allocate(t.pitch_surface_rad + sym, anti, 0.0, canard_ratio),
+            thrust,
+        )
+    };
+    let (f0, m0, _) = loads(&base, 0.0, 0.0);
+    let v = t.airspeed_m_s;
+    let i = &data.mass;
+    let h = 1e-5;
+    let mut s_alpha = base;
+    let a = t.alpha_rad + h;
+    s_alpha.velocity_body_m_s = Vector3::new(v * a.cos(), 0.0, v * a.sin());
+    let (fa, ma, _) = loads(&s_alpha, 0.0, 0.0);
+    let mut s_q = base;
+    s_q.rate_body_rad_s.y = h;
+    let (_, mq, _) = loads(&s_q, 0.0, 0.0);
+    let (_, md, _) = loads(&base, h, 0.0);
+    let mut s_p = base;
+    s_p.rate_body_rad_s.x = h;
+    let (_, mp, _) = loads(&s_p, 0.0, 0.0);
+    let (_, mda, _) = loads(&base, 0.0, h);
+    let _ = f0;
+    Derivatives {
+        z_alpha: (fa.z - f0.z) / h / (i.mass_kg * v),
+        m_alpha: (ma.y - m0.y) / h / i.iyy_kg_m2,
+        m_q: (mq.y - m0.y) / h / i.iyy_kg_m2,
+        m_delta: (md.y - m0.y) / h / i.iyy_kg_m2,
+        l_p: (mp.x - m0.x) / h / i.ixx_kg_m2,
+        l_delta: (mda.x - m0.x) / h / i.ixx_kg_m2,
+    }
+}
+
+impl FlightControl {
+    /// Places the short-period poles at ωn 4 rad/s, ζ 0.7, and the roll pole at 8 rad/s.
+    pub fn design(data: &AircraftData, t: &Trim, canard_ratio: f64) -> Self {
+        let d = linearise(data, t, canard_ratio);
+        let (wn, zeta) = (4.0, 0.7);
+        let k_q = (-2.0 * zeta * wn - d.z_alpha - d.m_q) / d.m_delta;
+        let k_alpha = (d.z_alpha * (d.m_q + d.m_delta * k_q) - d.m_alpha - wn * wn) / d.m_delta;
+        let roll_pole = 8.0;
+        let k_roll = (roll_pole + d.l_p) / d.l_delta;
+        FlightControl {
+            canard_ratio,
+            trim_alpha: t.alpha_rad,
+            trim_surface: t.pitch_surface_rad,
+            k_alpha,
+            k_q,
+            k_q_integral: 1.5 * k_q,
+            k_roll,
+            k_roll_ff: -d.l_p / d.l_delta,
+            k_yaw_rate: 1.0,
+            k_beta: 1.0,
+            k_beta_integral: 2.0,
+            q_integral: 0.0,
+            beta_integral: 0.0,
+            airspeed: t.airspeed_m_s,
+        }
+    }
+
+    /// Surface commands for the present observation, sampled every `dt`.
+    pub fn step(
+        &mut self,
+        dt: f64,
+        cmd: &PilotCommand,
+        obs: &Observation,
+        rate_body: &Vector3<f64>,
+    ) -> Surfaces {
+        let q = rate_body.y;
+        // pitch: α and q feedback stabilise the unstable airframe; the integral makes q track
+        self.q_integral = (self.q_integral + (q - cmd.pitch_rate_rad_s) * dt).clamp(-0.5, 0.5);
+        let sym = self.trim_surface
+            + self.k_alpha * (obs.condition.alpha_rad - self.trim_alpha)
+            + self.k_q * (q - cmd.pitch_rate_rad_s)
+            + self.k_q_integral * self.q_integral;
+        // roll: wind-axis roll rate, feed-forward from the roll damping plus proportional
+        let anti = self.k_roll_ff * cmd.roll_rate_rad_s
+            + self.k_roll * (cmd.roll_rate_rad_s - obs.wind_roll_rate_rad_s);
+        // yaw: damp the yaw rate beyond a coordinated turn's, and the sideslip
+        let r_turn = crate::G * obs.roll_rad.sin() * obs.pitch_rad.cos() / self.airspeed.max(1.0);
+        // the integral coordinates the turn: no steady sideslip
+        self.beta_integral = (self.beta_integral + obs.condition.beta_rad * dt).clamp(-0.2, 0.2);
+        let rudder = self.k_yaw_rate * (rate_body.z - r_turn)
+            - self.k_beta * obs.condition.beta_rad
+            - self.k_beta_integral * self.beta_integral;
+        allocate(sym, anti, rudder, self.canard_ratio)
+    }
+}

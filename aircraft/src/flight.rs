@@ -1,0 +1,171 @@
+//! The closed loop of a roll-turn: pilot → flight control → actuators → aircraft, at a fixed
+//! co-simulation step. The elevon actuators are supplied from outside (ideal, or FMUs).
+
+use crate::data::AircraftData;
+use crate::fcs::{FlightControl, PilotCommand};
+use crate::ideal_actuator::IdealActuator;
+use crate::scenario::{table_value, RollTurn};
+use crate::simulation::{Aircraft, Observation};
+use crate::surfaces::{Surface, Surfaces};
+use crate::trim::{trim, Trim};
+
+/// The four elevon actuators (LOE, LIE, RIE, ROE): commands and hinge moments in, deflections
+/// out, over one co-simulation step.
+pub trait ElevonActuators {
+    fn step(
+        &mut self,
+        t: f64,
+        dt: f64,
+        commands_rad: &[f64; 4],
+        hinge_moments_nm: &[f64; 4],
+    ) -> Result<[f64; 4], String>;
+}
+
+/// ADMIRE's ideal actuator on the four elevons.
+pub struct IdealElevons(pub [IdealActuator; 4]);
+
+impl IdealElevons {
+    pub fn new(data: &AircraftData, dt: f64, trim: &Trim) -> Self {
+        IdealElevons(Surface::ELEVONS.map(|s| ideal_for(data, s, dt, trim.surfaces.get(s))))
+    }
+}
+
+impl ElevonActuators for IdealElevons {
+    fn step(&mut self, _t: f64, dt: f64, c: &[f64; 4], _h: &[f64; 4]) -> Result<[f64; 4], String> {
+        Ok([0, 1, 2, 3].map(|k| self.0[k].step(dt, c[k])))
+    }
+}
+
+pub fn ideal_for(data: &AircraftData, s: Surface, dt: f64, initial: f64) -> IdealActuator {
+    let sd = data.surface(s);
+    let ia = &data.ideal_actuator;
+    IdealActuator::new(
+        ia.bandwidth_rad_s,
+        ia.delay_s,
+        dt,
+        sd.min_deg.to_radians(),
+        sd.max_deg.to_radians(),
+        sd.rate_limit_deg_s.to_radians(),
+        initial,
+    )
+}
+
+/// One sample of the run.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample {
+    pub t: f64,
+    pub obs: Observation,
+    pub commands: Surfaces,
+    pub deflections: Surfaces,
+    pub hinge_moments: Surfaces,
+    pub pilot: PilotCommand,
+}
+
+pub struct Flight {
+    pub aircraft: Aircraft,
+    pub fcs: FlightControl,
+    pub trim: Trim,
+    pub scenario: RollTurn,
+    others: [IdealActuator; 4],
+    pub deflections: Surfaces,
+}
+
+/// The surfaces the harness never replaces: canards and rudder keep the ideal actuator.
+const OTHERS: [Surface; 3] = [Surface::LeftCanard, Surface::RightCanard, Surface::Rudder];
+
+impl Flight {
+    pub fn new(data: AircraftData, scenario: RollTurn) -> Result<Self, String> {
+        let t = trim(
+            &data,
+            scenario.mach,
+            scenario.altitude_m,
+            scenario.canard_ratio,
+        )?;
+        let fcs = FlightControl::design(&data, &t, scenario.canard_ratio);
+        let dt = scenario.step_s;
+        let others = [OTHERS[0], OTHERS[1], OTHERS[2], Surface::LeadingEdgeFlap]
+            .map(|s| ideal_for(&data, s, dt, t.surfaces.get(s)));
+        let thrust = t.throttle * data.engine.max_thrust_n;
+        let aircraft = Aircraft::new(data, t.state, thrust);
+        Ok(Flight {
+            aircraft,
+            fcs,
+            trim: t,
+            scenario,
+            others,
+            deflections: t.surfaces,
+        })
+    }
+
+    /// The pilot's commands at time t.
+    fn pilot(&self, t: f64, obs: &Observation) -> PilotCommand {
+        let p = &self.scenario.pilot;
+        let bank_target = table_value(&p.bank_deg, t).to_radians();
+        let max_p = p.max_roll_rate_deg_s.to_radians();
+        let roll_rate = (p.bank_gain_per_s * (bank_target - obs.roll_rad)).clamp(-max_p, max_p);
+        let v = obs.condition.airspeed_m_s;
+        let pitch_rate = if p.hold_altitude {
+            // pull for the turn (q = g·tanφ·sinφ / V in a level turn) plus altitude correction
+            let phi = obs.roll_rad;
+            let turn = crate::G * phi.tan() * phi.sin() / v;
+            let climb_cmd = p.altitude_gain_per_s * (self.trim.altitude_m - obs.altitude_m);
+            let vertical_acc = p.climb_rate_gain_per_s * (climb_cmd - obs.climb_rate_m_s);
+            turn + vertical_acc / (v * phi.cos().max(0.3))
+        } else {
+            0.0
+        };
+        PilotCommand {
+            roll_rate_rad_s: roll_rate,
+            pitch_rate_rad_s: pitch_rate,
+            throttle: self.trim.throttle,
+        }
+    }
+
+    /// Runs the scenario; `sample` sees every output interval.
+    pub fn run(
+        &mut self,
+        elevons: &mut dyn ElevonActuators,
+        mut sample: impl FnMut(&Sample),
+    ) -> Result<(), String> {
+        let dt = self.scenario.step_s;
+        let n = (self.scenario.duration_s / dt).round() as usize;
+        let every = ((self.scenario.output_interval_s / dt).round() as usize).max(1);
+        for k in 0..n {
+            let t = k as f64 * dt;
+            let obs = self.aircraft.observe(&self.deflections);
+            let pilot = self.pilot(t, &obs);
+            let commands = self
+                .fcs
+                .step(dt, &pilot, &obs, &self.aircraft.state.rate_body_rad_s);
+            let hinge = self.aircraft.hinge_moments(&self.deflections);
+            if k % every == 0 {
+                sample(&Sample {
+                    t,
+                    obs,
+                    commands,
+                    deflections: self.deflections,
+                    hinge_moments: hinge,
+                    pilot,
+                });
+            }
+            let elevon_cmd = Surface::ELEVONS.map(|s| commands.get(s));
+            let elevon_hinge = Surface::ELEVONS.map(|s| hinge.get(s));
+            let d = elevons.step(t, dt, &elevon_cmd, &elevon_hinge)?;
+            for (s, v) in Surface::ELEVONS.iter().zip(d) {
+                if !v.is_finite() {
+                    return Err(format!(
+                        "actuator of {} returned {v} at t = {t} s",
+                        s.code()
+                    ));
+                }
+                self.deflections.set(*s, v);
+            }
+            for (i, s) in OTHERS.iter().enumerate() {
+                let v = self.others[i].step(dt, commands.get(*s));
+                self.deflections.set(*s, v);
+            }
+            self.aircraft.step(dt, &self.deflections, pilot.throttle);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,125 @@
+//! Roll-turn scenario files (`resources/scenarios/roll-turn.toml`).
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// [[t_s, value], …], linear between points, a repeated time is a step.
+pub type TimeTable = Vec<[f64; 2]>;
+
+pub fn table_value(table: &[[f64; 2]], t: f64) -> f64 {
+    if table.is_empty() {
+        return 0.0;
+    }
+    if t < table[0][0] {
+        return table[0][1];
+    }
+    let i = table.partition_point(|p| p[0] <= t);
+    if i >= table.len() {
+        return table[table.len() - 1][1];
+    }
+    let (a, b) = (table[i - 1], table[i]);
+    if b[0] <= a[0] {
+        b[1]
+    } else {
+        a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0])
+    }
+}
+
+/// The pilot: a bank-angle schedule flown with the lateral stick (roll-rate command, limited
+/// like a full stick deflection), and, when asked, a pull that holds the altitude in the turn.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pilot {
+    /// bank angle the pilot flies to, deg
+    pub bank_deg: TimeTable,
+    /// roll-rate command per degree of bank error, 1/s
+    pub bank_gain_per_s: f64,
+    /// full lateral stick: ADMIRE's 80 N ≙ 180°/s; the pilot uses up to this, deg/s
+    pub max_roll_rate_deg_s: f64,
+    pub hold_altitude: bool,
+    /// altitude error to climb-rate command, 1/s, and climb-rate error to vertical acceleration, 1/s
+    #[serde(default = "default_altitude_gain")]
+    pub altitude_gain_per_s: f64,
+    #[serde(default = "default_climb_gain")]
+    pub climb_rate_gain_per_s: f64,
+}
+
+fn default_altitude_gain() -> f64 {
+    0.3
+}
+
+fn default_climb_gain() -> f64 {
+    2.0
+}
+
+/// The surface command event the response figures are taken on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Event {
+    /// surface code, e.g. "LOE"
+    pub surface: String,
+    pub t_start_s: f64,
+    pub t_end_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RollTurn {
+    #[serde(default)]
+    pub description: String,
+    /// aircraft data, relative to resources/
+    pub aircraft: String,
+    pub mach: f64,
+    pub altitude_m: f64,
+    pub duration_s: f64,
+    /// co-simulation step, s
+    pub step_s: f64,
+    /// output sampling, s
+    pub output_interval_s: f64,
+    /// canard deflection per symmetric elevon deflection (opposite sign)
+    pub canard_ratio: f64,
+    pub pilot: Pilot,
+    pub event: Event,
+}
+
+impl RollTurn {
+    pub fn load(path: &Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let s: RollTurn = toml::from_str(&text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
+                .unwrap_or(0);
+            format!("{}: line {line}: {}", path.display(), e.message())
+        })?;
+        let bad = |f: &str, v: f64| {
+            Err(format!(
+                "{}: field '{f}' = {v} is not allowed",
+                path.display()
+            ))
+        };
+        if !(s.step_s > 0.0 && s.step_s <= 0.01) {
+            return bad("step_s", s.step_s);
+        }
+        if !(s.duration_s > 0.0) {
+            return bad("duration_s", s.duration_s);
+        }
+        if !(s.mach > 0.05 && s.mach < 1.2) {
+            return bad("mach", s.mach);
+        }
+        if !(s.output_interval_s >= s.step_s) {
+            return bad("output_interval_s", s.output_interval_s);
+        }
+        if crate::Surface::ALL
+            .iter()
+            .all(|x| x.code() != s.event.surface)
+        {
+            return Err(format!(
+                "{}: field 'event.surface' = '{}' is no surface (LC RC LOE LIE RIE ROE RUD)",
+                path.display(),
+                s.event.surface
+            ));
+        }
+        Ok(s)
+    }
+}

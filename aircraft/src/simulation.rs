@@ -1,0 +1,125 @@
+//! The aircraft in flight: rigid body, engine and aerodynamics stepped together.
+
+use crate::aero::{self, FlightCondition};
+use crate::atmosphere::isa;
+use crate::data::AircraftData;
+use crate::engine::Engine;
+use crate::rigid_body::{rk4_step, Inertia, RigidState};
+use crate::surfaces::Surfaces;
+use nalgebra::Vector3;
+
+#[derive(Debug, Clone)]
+pub struct Aircraft {
+    pub data: AircraftData,
+    pub inertia: Inertia,
+    pub state: RigidState,
+    pub engine: Engine,
+    pub time_s: f64,
+}
+
+/// Derived quantities of the present state.
+#[derive(Debug, Clone, Copy)]
+pub struct Observation {
+    pub condition: FlightCondition,
+    pub altitude_m: f64,
+    pub roll_rad: f64,
+    pub pitch_rad: f64,
+    pub yaw_rad: f64,
+    pub climb_rate_m_s: f64,
+    /// load factor along −z body, g
+    pub load_factor: f64,
+    /// wind-axis roll rate p·cosα + r·sinα, rad/s
+    pub wind_roll_rate_rad_s: f64,
+    /// course of the velocity over the ground, rad
+    pub course_rad: f64,
+    /// bank angle of the lift vector about the velocity (the bank of the turn formulas), rad
+    pub lift_bank_rad: f64,
+}
+
+impl Aircraft {
+    pub fn new(data: AircraftData, state: RigidState, thrust_n: f64) -> Self {
+        let m = &data.mass;
+        let inertia = Inertia::new(
+            m.mass_kg,
+            m.ixx_kg_m2,
+            m.iyy_kg_m2,
+            m.izz_kg_m2,
+            m.ixz_kg_m2,
+        );
+        let engine = Engine {
+            max_thrust_n: data.engine.max_thrust_n,
+            time_constant_s: data.engine.time_constant_s,
+            thrust_n,
+        };
+        Aircraft {
+            data,
+            inertia,
+            state,
+            engine,
+            time_s: 0.0,
+        }
+    }
+
+    /// Aerodynamic and thrust force and moment at a state.
+    pub fn loads(
+        data: &AircraftData,
+        s: &RigidState,
+        d: &Surfaces,
+        thrust_n: f64,
+    ) -> (Vector3<f64>, Vector3<f64>, FlightCondition) {
+        let air = isa(-s.position_ned_m.z);
+        let fc = aero::condition(
+            &s.velocity_body_m_s,
+            air.density_kg_m3,
+            air.speed_of_sound_m_s,
+        );
+        let (mut f, m) = aero::forces(data, &fc, &s.rate_body_rad_s, d);
+        f.x += thrust_n;
+        (f, m, fc)
+    }
+
+    pub fn observe(&self, d: &Surfaces) -> Observation {
+        let s = &self.state;
+        let (f, _, fc) = Self::loads(&self.data, s, d, self.engine.thrust_n);
+        let (roll, pitch, yaw) = s.euler();
+        let v_ned = s.attitude.transform_vector(&s.velocity_body_m_s);
+        let (sa, ca) = fc.alpha_rad.sin_cos();
+        // lift acts along (sin α, 0, −cos α) in body axes
+        let lift = s.attitude.transform_vector(&Vector3::new(sa, 0.0, -ca));
+        let right = Vector3::new(-v_ned.y, v_ned.x, 0.0).normalize();
+        Observation {
+            course_rad: v_ned.y.atan2(v_ned.x),
+            lift_bank_rad: lift.dot(&right).atan2(-lift.z),
+            condition: fc,
+            altitude_m: -s.position_ned_m.z,
+            roll_rad: roll,
+            pitch_rad: pitch,
+            yaw_rad: yaw,
+            climb_rate_m_s: -v_ned.z,
+            load_factor: -f.z / (self.inertia.mass_kg * crate::G),
+            wind_roll_rate_rad_s: s.rate_body_rad_s.x * ca + s.rate_body_rad_s.z * sa,
+        }
+    }
+
+    /// Advances `dt` with surface deflections and throttle held.
+    pub fn step(&mut self, dt: f64, d: &Surfaces, throttle: f64) {
+        let thrust = self.engine.thrust_n;
+        let data = &self.data;
+        self.state = rk4_step(&self.state, &self.inertia, crate::G, dt, |s| {
+            let (f, m, _) = Self::loads(data, s, d, thrust);
+            (f, m)
+        });
+        self.engine.step(dt, throttle);
+        self.time_s += dt;
+    }
+
+    pub fn hinge_moments(&self, d: &Surfaces) -> Surfaces {
+        let air = isa(-self.state.position_ned_m.z);
+        let fc = aero::condition(
+            &self.state.velocity_body_m_s,
+            air.density_kg_m3,
+            air.speed_of_sound_m_s,
+        );
+        aero::hinge_moments(&self.data, &fc, d)
+    }
+}
