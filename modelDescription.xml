@@ -165,8 +165,8 @@
     <!-- index 33 --><ScalarVariable name="deflection_max" valueReference="303" causality="parameter" variability="fixed" initial="exact" description="upper surface limit">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
-    <!-- index 34 --><ScalarVariable name="kp" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="proportional gain of the position controller (thesis 7.1: 1)">
-      <Real min="0.0" max="100.0" start="1.0"/>
+    <!-- index 34 --><ScalarVariable name="kp" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="proportional gain of the position controller; 6 makes the surface loop ~12 rad/s (the bench of thesis 7.1 uses 1)">
+      <Real min="0.0" max="100.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 35 --><ScalarVariable name="ki" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="integral gain of the position controller (thesis 7.1: 0)">
       <Real unit="1/s" min="0.0" max="100.0" start="0.0"/>

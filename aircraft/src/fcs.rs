@@ -42,8 +42,9 @@ pub struct FlightControl {
     k_alpha: f64,
     k_q: f64,
     k_q_integral: f64,
-    k_roll: f64,
+    k_roll_integral: f64,
     k_roll_ff: f64,
+    roll_integral: f64,
     k_yaw_rate: f64,
     k_beta: f64,
     k_beta_integral: f64,
@@ -102,14 +103,14 @@ pub fn linearise(data: &AircraftData, t: &Trim, canard_ratio: f64) -> Derivative
 }
 
 impl FlightControl {
-    /// Places the short-period poles at ωn 4 rad/s, ζ 0.7, and the roll pole at 8 rad/s.
+    /// Places the short-period poles at ωn 4 rad/s, ζ 0.7; the roll channel inverts the roll
+    /// damping (the airframe's own roll mode, 1/|Lp| ≈ 0.34 s, sets the roll response).
     pub fn design(data: &AircraftData, t: &Trim, canard_ratio: f64) -> Self {
         let d = linearise(data, t, canard_ratio);
         let (wn, zeta) = (4.0, 0.7);
         let k_q = (-2.0 * zeta * wn - d.z_alpha - d.m_q) / d.m_delta;
         let k_alpha = (d.z_alpha * (d.m_q + d.m_delta * k_q) - d.m_alpha - wn * wn) / d.m_delta;
-        let roll_pole = 8.0;
-        let k_roll = (roll_pole + d.l_p) / d.l_delta;
+        let k_roll_ff = -d.l_p / d.l_delta;
         FlightControl {
             canard_ratio,
             trim_alpha: t.alpha_rad,
@@ -117,8 +118,9 @@ impl FlightControl {
             k_alpha,
             k_q,
             k_q_integral: 1.5 * k_q,
-            k_roll,
-            k_roll_ff: -d.l_p / d.l_delta,
+            k_roll_integral: 0.3 * k_roll_ff,
+            k_roll_ff,
+            roll_integral: 0.0,
             k_yaw_rate: 1.0,
             k_beta: 1.0,
             k_beta_integral: 2.0,
@@ -143,9 +145,12 @@ impl FlightControl {
             + self.k_alpha * (obs.condition.alpha_rad - self.trim_alpha)
             + self.k_q * (q - cmd.pitch_rate_rad_s)
             + self.k_q_integral * self.q_integral;
-        // roll: wind-axis roll rate, feed-forward from the roll damping plus proportional
-        let anti = self.k_roll_ff * cmd.roll_rate_rad_s
-            + self.k_roll * (cmd.roll_rate_rad_s - obs.wind_roll_rate_rad_s);
+        // roll: wind-axis roll rate by feed-forward through the roll damping (a stick step gives
+        // an elevon step, as the −4.6° LOE command of thesis §7.4.1), trimmed by a slow integral
+        self.roll_integral = (self.roll_integral
+            + (cmd.roll_rate_rad_s - obs.wind_roll_rate_rad_s) * dt)
+            .clamp(-1.0, 1.0);
+        let anti = self.k_roll_ff * cmd.roll_rate_rad_s + self.k_roll_integral * self.roll_integral;
         // yaw: damp the yaw rate beyond a coordinated turn's, and the sideslip
         let r_turn = crate::G * obs.roll_rad.sin() * obs.pitch_rad.cos() / self.airspeed.max(1.0);
         // the integral coordinates the turn: no steady sideslip

@@ -19,6 +19,20 @@ pub trait ElevonActuators {
         commands_rad: &[f64; 4],
         hinge_moments_nm: &[f64; 4],
     ) -> Result<[f64; 4], String>;
+
+    /// Per elevon: electrical power (W), cumulative electrical and hydraulic energy (J), where
+    /// the actuator reports them.
+    fn energies(&mut self) -> Result<[ActuatorEnergy; 4], String> {
+        Ok([ActuatorEnergy::default(); 4])
+    }
+}
+
+/// What an actuator reports of its energy; None where it has no such output.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ActuatorEnergy {
+    pub power_w: Option<f64>,
+    pub electrical_j: Option<f64>,
+    pub hydraulic_j: Option<f64>,
 }
 
 /// ADMIRE's ideal actuator on the four elevons.
@@ -59,6 +73,8 @@ pub struct Sample {
     pub deflections: Surfaces,
     pub hinge_moments: Surfaces,
     pub pilot: PilotCommand,
+    /// the elevon actuators' energy reports (LOE, LIE, RIE, ROE)
+    pub elevon_energy: [ActuatorEnergy; 4],
 }
 
 pub struct Flight {
@@ -100,9 +116,15 @@ impl Flight {
     /// The pilot's commands at time t.
     fn pilot(&self, t: f64, obs: &Observation) -> PilotCommand {
         let p = &self.scenario.pilot;
-        let bank_target = table_value(&p.bank_deg, t).to_radians();
         let max_p = p.max_roll_rate_deg_s.to_radians();
-        let roll_rate = (p.bank_gain_per_s * (bank_target - obs.roll_rad)).clamp(-max_p, max_p);
+        let roll_rate = if p.roll_rate_deg_s.is_empty() {
+            let bank_target = table_value(&p.bank_deg, t).to_radians();
+            (p.bank_gain_per_s * (bank_target - obs.roll_rad)).clamp(-max_p, max_p)
+        } else {
+            table_value(&p.roll_rate_deg_s, t)
+                .to_radians()
+                .clamp(-max_p, max_p)
+        };
         let v = obs.condition.airspeed_m_s;
         let pitch_rate = if p.hold_altitude {
             // pull for the turn (q = g·tanφ·sinφ / V in a level turn) plus altitude correction
@@ -139,6 +161,7 @@ impl Flight {
                 .step(dt, &pilot, &obs, &self.aircraft.state.rate_body_rad_s);
             let hinge = self.aircraft.hinge_moments(&self.deflections);
             if k % every == 0 {
+                let elevon_energy = elevons.energies()?;
                 sample(&Sample {
                     t,
                     obs,
@@ -146,6 +169,7 @@ impl Flight {
                     deflections: self.deflections,
                     hinge_moments: hinge,
                     pilot,
+                    elevon_energy,
                 });
             }
             let elevon_cmd = Surface::ELEVONS.map(|s| commands.get(s));

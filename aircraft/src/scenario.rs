@@ -25,12 +25,17 @@ pub fn table_value(table: &[[f64; 2]], t: f64) -> f64 {
     }
 }
 
-/// The pilot: a bank-angle schedule flown with the lateral stick (roll-rate command, limited
-/// like a full stick deflection), and, when asked, a pull that holds the altitude in the turn.
+/// The pilot: the lateral stick as a time table of roll-rate command (ADMIRE's stick gives a
+/// wind-axis roll rate, 80 N ≙ 180°/s), or else a bank-angle schedule flown with the stick;
+/// and, when asked, a pull that holds the altitude in the turn.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Pilot {
+    /// lateral stick as roll-rate command, deg/s (takes precedence over bank_deg)
+    #[serde(default)]
+    pub roll_rate_deg_s: TimeTable,
     /// bank angle the pilot flies to, deg
+    #[serde(default)]
     pub bank_deg: TimeTable,
     /// roll-rate command per degree of bank error, 1/s
     pub bank_gain_per_s: f64,

@@ -22,6 +22,7 @@ fn scenario(bank_deg: f64, duration: f64, hold_altitude: bool) -> RollTurn {
     s.duration_s = duration;
     s.pilot.bank_deg = vec![[0.0, 0.0], [1.0, 0.0], [1.0, bank_deg]];
     s.pilot.hold_altitude = hold_altitude;
+    s.pilot.roll_rate_deg_s.clear();
     s
 }
 

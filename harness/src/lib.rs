@@ -1,8 +1,11 @@
 //! The `vsdeha` command's library: bench runs, pump maps, FMU packaging.
 
 pub mod bench;
+pub mod fmu_elevons;
 pub mod package;
+pub mod plots;
 pub mod pumps;
+pub mod roll_turn;
 
 use std::path::PathBuf;
 

@@ -1,6 +1,6 @@
 //! `vsdeha`: run bench scenarios, regenerate pump curves and maps, package the FMUs.
 
-use vsdeha_harness::{bench, default_resources, package, pumps};
+use vsdeha_harness::{bench, default_resources, package, pumps, roll_turn};
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -30,6 +30,8 @@ enum Command {
     Package(package::PackageArgs),
     /// Print the FMU's modelDescription.xml (the repository root keeps a copy)
     ModelDescription,
+    /// Fly the ADMIRE-like roll-turn with each elevon actuator and compare them
+    RollTurn(roll_turn::RollTurnArgs),
 }
 
 fn main() -> ExitCode {
@@ -39,6 +41,7 @@ fn main() -> ExitCode {
         Command::Bench(a) => bench::run(&resources, a),
         Command::Pumps(a) => pumps::run(&resources, a),
         Command::Package(a) => package::run(&resources, a),
+        Command::RollTurn(a) => roll_turn::run(&resources, a).map(|_| ()),
         Command::ModelDescription => {
             print!(
                 "{}",

@@ -233,7 +233,7 @@ static VARIABLES: [Variable; 40] = [
     Variable::real("neutral_rod_position", vr::NEUTRAL_ROD_POSITION, Parameter, "m", "rod position at zero deflection").start(0.05).range(0.0, 1.0),
     Variable::real("deflection_min", vr::DEFLECTION_MIN, Parameter, "rad", "lower surface limit").start(-0.5235987755982988).display("deg"),
     Variable::real("deflection_max", vr::DEFLECTION_MAX, Parameter, "rad", "upper surface limit").start(0.5235987755982988).display("deg"),
-    Variable::real("kp", vr::KP, Parameter, "", "proportional gain of the position controller (thesis 7.1: 1)").start(1.0).range(0.0, 100.0),
+    Variable::real("kp", vr::KP, Parameter, "", "proportional gain of the position controller; 6 makes the surface loop ~12 rad/s (the bench of thesis 7.1 uses 1)").start(6.0).range(0.0, 100.0),
     Variable::real("ki", vr::KI, Parameter, "1/s", "integral gain of the position controller (thesis 7.1: 0)").start(0.0).range(0.0, 100.0),
     Variable::real("flow_gain", vr::FLOW_GAIN, Parameter, "m2/s", "position error to flow demand (thesis 7.1: 4.66e-3)").start(4.66e-3).range(1e-6, 1.0),
     Variable::real("load_mass", vr::LOAD_MASS, Parameter, "kg", "mass moved by the rod, surface inertia included").start(27.0).range(0.1, 1.0e4),

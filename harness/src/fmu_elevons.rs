@@ -1,0 +1,144 @@
+//! Elevon actuators that are FMI 2.0 co-simulation FMUs (any FMU with vsdeha.fmu's interface:
+//! inputs `deflection_command` [rad] and `hinge_moment` [N·m], output `deflection` [rad]),
+//! loaded with the `fmi` crate, one instance per elevon.
+
+use aircraft::flight::{ActuatorEnergy, ElevonActuators};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::FmiImport;
+use std::path::Path;
+
+/// Value references of the interface, looked up by name in the model description.
+#[derive(Debug, Clone, Copy)]
+struct Refs {
+    command: u32,
+    hinge: u32,
+    deflection: u32,
+    power: Option<u32>,
+    energy_electrical: Option<u32>,
+    energy_hydraulic: Option<u32>,
+}
+
+pub struct FmuElevons {
+    // instances borrow the import's unpacked files: keep it alive after them
+    instances: Vec<InstanceCS>,
+    _import: Fmi2Import,
+    refs: Refs,
+    time_s: f64,
+    baseline: [[f64; 2]; 4],
+}
+
+impl FmuElevons {
+    /// Loads the FMU, makes four instances and holds each at its initial command for
+    /// `preroll_s` (the aircraft is frozen meanwhile), so the flight starts from rest. Energies
+    /// are counted from the end of the pre-roll.
+    pub fn new(
+        fmu: &Path,
+        initial_commands: [f64; 4],
+        initial_hinge: [f64; 4],
+        dt: f64,
+        preroll_s: f64,
+    ) -> Result<Self, String> {
+        let import: Fmi2Import =
+            fmi::import::from_path(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        let md = import.model_description();
+        let find = |name: &str| {
+            md.model_variables
+                .variables
+                .iter()
+                .find(|v| v.name == name)
+                .map(|v| v.value_reference)
+        };
+        let need = |name: &str| {
+            find(name).ok_or_else(|| format!("{}: the FMU has no variable '{name}' (an actuator FMU needs deflection_command, hinge_moment, deflection)", fmu.display()))
+        };
+        let refs = Refs {
+            command: need("deflection_command")?,
+            hinge: need("hinge_moment")?,
+            deflection: need("deflection")?,
+            power: find("electrical_power"),
+            energy_electrical: find("energy_electrical"),
+            energy_hydraulic: find("energy_dhp_hydraulic").or_else(|| find("energy_hydraulic")),
+        };
+        let mut instances = Vec::new();
+        for name in ["LOE", "LIE", "RIE", "ROE"] {
+            let mut inst = import
+                .instantiate_cs(name, false, true)
+                .map_err(|e| format!("{}: instantiating {name}: {e}", fmu.display()))?;
+            Common::setup_experiment(&mut inst, None, 0.0, None)
+                .map_err(|e| format!("{name}: setup: {e:?}"))?;
+            Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
+            Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
+            instances.push(inst);
+        }
+        let mut s = FmuElevons {
+            instances,
+            _import: import,
+            refs,
+            time_s: 0.0,
+            baseline: [[0.0; 2]; 4],
+        };
+        let n = (preroll_s / dt).round() as usize;
+        for _ in 0..n {
+            s.step(0.0, dt, &initial_commands, &initial_hinge)?;
+        }
+        let e = s.energies()?;
+        for k in 0..4 {
+            s.baseline[k] = [
+                e[k].electrical_j.unwrap_or(0.0),
+                e[k].hydraulic_j.unwrap_or(0.0),
+            ];
+        }
+        Ok(s)
+    }
+
+    fn get(&mut self, k: usize, vr: Option<u32>) -> Result<Option<f64>, String> {
+        let Some(vr) = vr else { return Ok(None) };
+        let mut v = [0.0];
+        self.instances[k]
+            .get_real(&[vr], &mut v)
+            .map_err(|e| format!("get_real: {e:?}"))?;
+        Ok(Some(v[0]))
+    }
+}
+
+impl ElevonActuators for FmuElevons {
+    fn step(
+        &mut self,
+        _t: f64,
+        dt: f64,
+        commands: &[f64; 4],
+        hinge: &[f64; 4],
+    ) -> Result<[f64; 4], String> {
+        let r = self.refs;
+        let mut out = [0.0; 4];
+        for (k, inst) in self.instances.iter_mut().enumerate() {
+            inst.set_real(&[r.command, r.hinge], &[commands[k], hinge[k]])
+                .map_err(|e| format!("elevon {k}: set_real: {e:?}"))?;
+            inst.do_step(self.time_s, dt, true)
+                .map_err(|e| format!("elevon {k}: do_step at {} s: {e:?}", self.time_s))?;
+            let mut d = [0.0];
+            inst.get_real(&[r.deflection], &mut d)
+                .map_err(|e| format!("elevon {k}: get_real: {e:?}"))?;
+            out[k] = d[0];
+        }
+        self.time_s += dt;
+        Ok(out)
+    }
+
+    /// Electrical power and energies since the pre-roll.
+    fn energies(&mut self) -> Result<[ActuatorEnergy; 4], String> {
+        let r = self.refs;
+        let mut e = [ActuatorEnergy::default(); 4];
+        for k in 0..4 {
+            e[k].power_w = self.get(k, r.power)?;
+            e[k].electrical_j = self
+                .get(k, r.energy_electrical)?
+                .map(|v| v - self.baseline[k][0]);
+            e[k].hydraulic_j = self
+                .get(k, r.energy_hydraulic)?
+                .map(|v| v - self.baseline[k][1]);
+        }
+        Ok(e)
+    }
+}

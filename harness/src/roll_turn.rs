@@ -1,0 +1,515 @@
+//! `vsdeha roll-turn`: the ADMIRE-like fighter flies the roll-turn once per elevon actuator
+//! (ADMIRE's ideal actuator, or FMI 2.0 actuator FMUs on LOE, LIE, RIE, ROE), runs in parallel,
+//! and the actuators are compared by tracking and energy (thesis §7.4.1).
+
+use crate::fmu_elevons::FmuElevons;
+use crate::plots::{line_chart, Series};
+use aircraft::flight::{ElevonActuators, Flight, IdealElevons, Sample};
+use aircraft::scenario::RollTurn;
+use aircraft::{AircraftData, Surface};
+use clap::Args;
+use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(Args)]
+pub struct RollTurnArgs {
+    /// scenario file
+    #[arg(long, default_value = "resources/scenarios/roll-turn.toml")]
+    pub scenario: PathBuf,
+    /// `ideal`, the name of an FMU this project packages (`vsdeha`), or the path of an FMI 2.0
+    /// co-simulation actuator FMU; repeat for several. Default: every actuator the project has.
+    #[arg(long = "actuator")]
+    pub actuators: Vec<String>,
+    /// output directory
+    #[arg(long, default_value = "out/roll-turn")]
+    pub out: PathBuf,
+    /// co-simulation step, ms (default: the scenario's)
+    #[arg(long)]
+    pub step_ms: Option<f64>,
+}
+
+/// Actuators this project packages, by name.
+pub const PACKAGED: [&str; 1] = ["vsdeha"];
+
+#[derive(Debug, Clone)]
+pub enum ActuatorSpec {
+    Ideal,
+    Fmu { name: String, path: PathBuf },
+}
+
+impl ActuatorSpec {
+    pub fn name(&self) -> &str {
+        match self {
+            ActuatorSpec::Ideal => "ideal",
+            ActuatorSpec::Fmu { name, .. } => name,
+        }
+    }
+}
+
+/// Resolves `ideal`, a packaged name (packaging it on demand into `fmu_dir`), or a path.
+pub fn resolve(spec: &str, resources: &Path, fmu_dir: &Path) -> Result<ActuatorSpec, String> {
+    if spec == "ideal" {
+        return Ok(ActuatorSpec::Ideal);
+    }
+    if PACKAGED.contains(&spec) {
+        let path = crate::package::package(resources, fmu_dir, None)?;
+        return Ok(ActuatorSpec::Fmu {
+            name: spec.to_string(),
+            path,
+        });
+    }
+    let p = PathBuf::from(spec);
+    if p.is_file() {
+        let name = p
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or(spec)
+            .to_string();
+        return Ok(ActuatorSpec::Fmu { name, path: p });
+    }
+    Err(format!(
+        "actuator '{spec}' is neither 'ideal', a packaged FMU ({}), nor an FMU file",
+        PACKAGED.join(", ")
+    ))
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct SurfaceSummary {
+    pub energy_electrical_j: Option<f64>,
+    pub energy_hydraulic_j: Option<f64>,
+    pub overshoot_pct: f64,
+    pub response_time_s: Option<f64>,
+    pub rms_error_deg: f64,
+    pub peak_hinge_moment_nm: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct RunSummary {
+    pub actuator: String,
+    pub surfaces: std::collections::BTreeMap<String, SurfaceSummary>,
+    pub max_bank_deg: f64,
+    pub altitude_dev_m: f64,
+    pub final_bank_deg: f64,
+    pub wall_clock_s: f64,
+    pub real_time_factor: f64,
+}
+
+/// Response figures on one surface's command event in [t0, t1]. The change asked of the
+/// actuator is Δ = command at t0 − deflection just before t0. Response time: the first time the
+/// deflection is within ±5 % of |Δ| of the command (of the command at that instant, which the
+/// flight control keeps moving a little); for ADMIRE's actuator on a clean step that is
+/// 0.020 + 3·0.05 s, the thesis's 0.168 s. Overshoot: the largest excursion past the command
+/// in the direction of Δ, in % of |Δ|.
+pub fn event_metrics(t: &[f64], cmd: &[f64], defl: &[f64], t0: f64, t1: f64) -> (Option<f64>, f64) {
+    let idx: Vec<usize> = (0..t.len())
+        .filter(|&i| t[i] >= t0 - 1e-9 && t[i] <= t1 + 1e-9)
+        .collect();
+    let Some(&first) = idx.first() else {
+        return (None, 0.0);
+    };
+    let before = if first > 0 {
+        defl[first - 1]
+    } else {
+        defl[first]
+    };
+    let change = cmd[first] - before;
+    if change.abs() < 1e-9 {
+        return (None, 0.0);
+    }
+    let response = idx
+        .iter()
+        .find(|&&i| (defl[i] - cmd[i]).abs() <= 0.05 * change.abs())
+        .map(|&i| t[i] - t0);
+    let over = idx
+        .iter()
+        .map(|&i| (defl[i] - cmd[i]) * change.signum())
+        .fold(0.0, f64::max);
+    (response, 100.0 * over / change.abs())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::event_metrics;
+
+    #[test]
+    fn first_order_with_delay_answers_in_0_17_s() {
+        let dt = 1e-3;
+        let t: Vec<f64> = (0..1000).map(|k| k as f64 * dt).collect();
+        let cmd: Vec<f64> = t
+            .iter()
+            .map(|&x| if x >= 0.1 { -0.08 } else { 0.0 })
+            .collect();
+        let defl: Vec<f64> = t
+            .iter()
+            .map(|&x| {
+                if x >= 0.12 {
+                    -0.08 * (1.0 - (-(x - 0.12) * 20.0).exp())
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let (r, o) = event_metrics(&t, &cmd, &defl, 0.1, 0.6);
+        assert!((r.unwrap() - 0.17).abs() < 2e-3, "{r:?}");
+        assert_eq!(o, 0.0);
+    }
+}
+
+fn run_one(
+    spec: &ActuatorSpec,
+    data: &AircraftData,
+    scenario: &RollTurn,
+    bar: &ProgressBar,
+) -> Result<(RunSummary, Vec<Sample>), String> {
+    let started = std::time::Instant::now();
+    let mut flight = Flight::new(data.clone(), scenario.clone())?;
+    let dt = scenario.step_s;
+    let trim_cmd = Surface::ELEVONS.map(|s| flight.trim.surfaces.get(s));
+    let trim_hinge = {
+        let h = flight.aircraft.hinge_moments(&flight.trim.surfaces);
+        Surface::ELEVONS.map(|s| h.get(s))
+    };
+    let mut fmu: Option<FmuElevons> = None;
+    let mut ideal = IdealElevons::new(data, dt, &flight.trim);
+    if let ActuatorSpec::Fmu { path, .. } = spec {
+        fmu = Some(FmuElevons::new(path, trim_cmd, trim_hinge, dt, 1.0)?);
+    }
+    let mut rows: Vec<Sample> = Vec::new();
+    let elevons: &mut dyn ElevonActuators = match fmu.as_mut() {
+        Some(f) => f,
+        None => &mut ideal,
+    };
+    flight.run(elevons, |s| {
+        rows.push(*s);
+        bar.set_position((s.t / dt) as u64);
+    })?;
+    let wall = started.elapsed().as_secs_f64();
+    bar.finish_with_message("done");
+    Ok((summarise(spec.name(), scenario, &flight, &rows, wall), rows))
+}
+
+fn summarise(
+    name: &str,
+    scenario: &RollTurn,
+    flight: &Flight,
+    rows: &[Sample],
+    wall: f64,
+) -> RunSummary {
+    let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
+    let mut surfaces = std::collections::BTreeMap::new();
+    for (k, s) in Surface::ELEVONS.iter().enumerate() {
+        let cmd: Vec<f64> = rows.iter().map(|r| r.commands.get(*s)).collect();
+        let defl: Vec<f64> = rows.iter().map(|r| r.deflections.get(*s)).collect();
+        let (response, overshoot) = event_metrics(
+            &t,
+            &cmd,
+            &defl,
+            scenario.event.t_start_s,
+            scenario.event.t_end_s,
+        );
+        let rms = (cmd
+            .iter()
+            .zip(&defl)
+            .map(|(c, d)| (c - d).powi(2))
+            .sum::<f64>()
+            / cmd.len().max(1) as f64)
+            .sqrt();
+        let peak = rows
+            .iter()
+            .map(|r| r.hinge_moments.get(*s).abs())
+            .fold(0.0, f64::max);
+        surfaces.insert(
+            s.code().to_string(),
+            SurfaceSummary {
+                energy_electrical_j: rows.last().and_then(|r| r.elevon_energy[k].electrical_j),
+                energy_hydraulic_j: rows.last().and_then(|r| r.elevon_energy[k].hydraulic_j),
+                overshoot_pct: overshoot,
+                response_time_s: response,
+                rms_error_deg: rms.to_degrees(),
+                peak_hinge_moment_nm: peak,
+            },
+        );
+    }
+    let h0 = flight.trim.altitude_m;
+    RunSummary {
+        actuator: name.to_string(),
+        surfaces,
+        max_bank_deg: rows
+            .iter()
+            .map(|r| r.obs.roll_rad.to_degrees().abs())
+            .fold(0.0, f64::max),
+        altitude_dev_m: rows
+            .iter()
+            .map(|r| (r.obs.altitude_m - h0).abs())
+            .fold(0.0, f64::max),
+        final_bank_deg: rows
+            .last()
+            .map(|r| r.obs.roll_rad.to_degrees())
+            .unwrap_or(0.0),
+        wall_clock_s: wall,
+        real_time_factor: scenario.duration_s / wall.max(1e-9),
+    }
+}
+
+fn write_timeseries(path: &Path, rows: &[Sample]) -> std::io::Result<()> {
+    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let mut header = vec![
+        "time_s",
+        "roll_rad",
+        "pitch_rad",
+        "yaw_rad",
+        "altitude_m",
+        "airspeed_m_s",
+        "alpha_rad",
+        "beta_rad",
+        "load_factor",
+        "wind_roll_rate_rad_s",
+    ]
+    .into_iter()
+    .map(String::from)
+    .collect::<Vec<_>>();
+    for s in Surface::ALL {
+        let c = s.code();
+        header.extend([
+            format!("{c}_command_rad"),
+            format!("{c}_deflection_rad"),
+            format!("{c}_hinge_moment_nm"),
+        ]);
+    }
+    for s in Surface::ELEVONS {
+        let c = s.code();
+        header.extend([
+            format!("{c}_electrical_power_w"),
+            format!("{c}_energy_electrical_j"),
+            format!("{c}_energy_hydraulic_j"),
+        ]);
+    }
+    writeln!(f, "{}", header.join(","))?;
+    let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+    for r in rows {
+        let o = &r.obs;
+        write!(
+            f,
+            "{},{},{},{},{},{},{},{},{},{}",
+            r.t,
+            o.roll_rad,
+            o.pitch_rad,
+            o.yaw_rad,
+            o.altitude_m,
+            o.condition.airspeed_m_s,
+            o.condition.alpha_rad,
+            o.condition.beta_rad,
+            o.load_factor,
+            o.wind_roll_rate_rad_s
+        )?;
+        for s in Surface::ALL {
+            write!(
+                f,
+                ",{},{},{}",
+                r.commands.get(s),
+                r.deflections.get(s),
+                r.hinge_moments.get(s)
+            )?;
+        }
+        for e in &r.elevon_energy {
+            write!(
+                f,
+                ",{},{},{}",
+                opt(e.power_w),
+                opt(e.electrical_j),
+                opt(e.hydraulic_j)
+            )?;
+        }
+        writeln!(f)?;
+    }
+    f.flush()
+}
+
+fn plots(dir: &Path, name: &str, rows: &[Sample]) -> Result<(), String> {
+    let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
+    let series = |label: &'static str, f: &dyn Fn(&Sample) -> f64| Series {
+        name: label,
+        points: t.iter().copied().zip(rows.iter().map(f)).collect(),
+    };
+    let deg = |v: f64| v.to_degrees();
+    line_chart(
+        &dir.join("deflection"),
+        &format!("{name}: left elevons, command and deflection"),
+        "time [s]",
+        "deflection [deg]",
+        &[
+            series("LOE command", &|r| {
+                deg(r.commands.get(Surface::LeftOuterElevon))
+            }),
+            series("LOE deflection", &|r| {
+                deg(r.deflections.get(Surface::LeftOuterElevon))
+            }),
+            series("LIE command", &|r| {
+                deg(r.commands.get(Surface::LeftInnerElevon))
+            }),
+            series("LIE deflection", &|r| {
+                deg(r.deflections.get(Surface::LeftInnerElevon))
+            }),
+        ],
+    )?;
+    line_chart(
+        &dir.join("hinge_moment"),
+        &format!("{name}: elevon hinge moments"),
+        "time [s]",
+        "hinge moment [N·m]",
+        &Surface::ELEVONS.map(|s| Series {
+            name: s.code(),
+            points: t
+                .iter()
+                .copied()
+                .zip(rows.iter().map(|r| r.hinge_moments.get(s)))
+                .collect(),
+        }),
+    )?;
+    if rows
+        .iter()
+        .any(|r| r.elevon_energy[0].electrical_j.is_some())
+    {
+        line_chart(
+            &dir.join("energy"),
+            &format!("{name}: cumulative electrical energy per elevon actuator"),
+            "time [s]",
+            "energy [J]",
+            &Surface::ELEVONS
+                .iter()
+                .enumerate()
+                .map(|(k, s)| Series {
+                    name: s.code(),
+                    points: t
+                        .iter()
+                        .copied()
+                        .zip(
+                            rows.iter()
+                                .map(|r| r.elevon_energy[k].electrical_j.unwrap_or(f64::NAN)),
+                        )
+                        .collect(),
+                })
+                .collect::<Vec<_>>(),
+        )?;
+    }
+    line_chart(
+        &dir.join("bank"),
+        &format!("{name}: bank angle"),
+        "time [s]",
+        "bank [deg]",
+        &[series("bank", &|r| deg(r.obs.roll_rad))],
+    )?;
+    line_chart(
+        &dir.join("altitude"),
+        &format!("{name}: altitude"),
+        "time [s]",
+        "altitude [m]",
+        &[series("altitude", &|r| r.obs.altitude_m)],
+    )?;
+    Ok(())
+}
+
+fn print_table(runs: &[RunSummary]) {
+    println!(
+        "\n{:<10} {:>4} {:>12} {:>12} {:>10} {:>10} {:>9} {:>9} {:>9} {:>7}",
+        "actuator",
+        "surf",
+        "electric J",
+        "hydraulic J",
+        "overshoot%",
+        "response s",
+        "rms deg",
+        "peak N·m",
+        "max bank",
+        "alt dev"
+    );
+    for r in runs {
+        for code in ["LOE", "LIE"] {
+            let s = &r.surfaces[code];
+            let opt = |v: Option<f64>, p: usize| {
+                v.map(|x| format!("{x:.p$}")).unwrap_or_else(|| "—".into())
+            };
+            println!(
+                "{:<10} {:>4} {:>12} {:>12} {:>10.1} {:>10} {:>9.3} {:>9.0} {:>9.1} {:>7.1}",
+                r.actuator,
+                code,
+                opt(s.energy_electrical_j, 1),
+                opt(s.energy_hydraulic_j, 1),
+                s.overshoot_pct,
+                opt(s.response_time_s, 3),
+                s.rms_error_deg,
+                s.peak_hinge_moment_nm,
+                r.max_bank_deg,
+                r.altitude_dev_m
+            );
+        }
+    }
+}
+
+/// Runs the comparison; returns the run summaries.
+pub fn run(resources: &Path, a: RollTurnArgs) -> Result<Vec<RunSummary>, String> {
+    let mut scenario = RollTurn::load(&a.scenario)?;
+    if let Some(ms) = a.step_ms {
+        if !(ms > 0.0 && ms <= 10.0) {
+            return Err(format!(
+                "--step-ms {ms}: the co-simulation step must be in (0, 10] ms"
+            ));
+        }
+        scenario.step_s = ms * 1e-3;
+        scenario.output_interval_s = scenario.output_interval_s.max(scenario.step_s);
+    }
+    let data = AircraftData::load(&resources.join(&scenario.aircraft))?;
+    let names: Vec<String> = if a.actuators.is_empty() {
+        std::iter::once("ideal".to_string())
+            .chain(PACKAGED.iter().map(|s| s.to_string()))
+            .collect()
+    } else {
+        a.actuators.clone()
+    };
+    let fmu_dir = a.out.join("fmu");
+    let specs = names
+        .iter()
+        .map(|n| resolve(n, resources, &fmu_dir))
+        .collect::<Result<Vec<_>, _>>()?;
+    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    let bars = MultiProgress::new();
+    let steps = (scenario.duration_s / scenario.step_s).round() as u64;
+    let style = ProgressStyle::with_template("{prefix:>10} [{bar:30}] {percent:>3}% {msg}")
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+    let results: Vec<Result<(RunSummary, Vec<Sample>), String>> = specs
+        .par_iter()
+        .map(|spec| {
+            let bar = bars.add(ProgressBar::new(steps));
+            bar.set_style(style.clone());
+            bar.set_prefix(spec.name().to_string());
+            run_one(spec, &data, &scenario, &bar).map_err(|e| format!("{}: {e}", spec.name()))
+        })
+        .collect();
+    let mut summaries = Vec::new();
+    for r in results {
+        let (summary, rows) = r?;
+        let dir = a.out.join(&summary.actuator);
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        write_timeseries(&dir.join("timeseries.csv"), &rows)
+            .map_err(|e| format!("{}: {e}", dir.display()))?;
+        if let Err(e) = plots(&dir, &summary.actuator, &rows) {
+            eprintln!("warning: {}: {e}", summary.actuator);
+        }
+        summaries.push(summary);
+    }
+    let json = serde_json::to_string_pretty(
+        &serde_json::json!({ "scenario": a.scenario, "event": scenario.event, "runs": summaries }),
+    )
+    .unwrap_or_default();
+    std::fs::write(a.out.join("summary.json"), json).map_err(|e| e.to_string())?;
+    print_table(&summaries);
+    println!(
+        "\nwrote {}/summary.json and, per actuator, timeseries.csv and plots (PNG, SVG)",
+        a.out.display()
+    );
+    Ok(summaries)
+}
