@@ -6,6 +6,7 @@ pub mod package;
 pub mod plots;
 pub mod pumps;
 pub mod roll_turn;
+pub mod timing;
 
 use std::path::PathBuf;
 

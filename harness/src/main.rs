@@ -1,6 +1,6 @@
 //! `vsdeha`: run bench scenarios, regenerate pump curves and maps, package the FMUs.
 
-use vsdeha_harness::{bench, default_resources, package, pumps, roll_turn};
+use vsdeha_harness::{bench, default_resources, package, pumps, roll_turn, timing};
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -32,6 +32,8 @@ enum Command {
     ModelDescription,
     /// Fly the ADMIRE-like roll-turn with each elevon actuator and compare them
     RollTurn(roll_turn::RollTurnArgs),
+    /// Measure the speed figures (bench with the dq motor, FMI overhead, aircraft)
+    Timing(timing::TimingArgs),
 }
 
 fn main() -> ExitCode {
@@ -42,6 +44,7 @@ fn main() -> ExitCode {
         Command::Pumps(a) => pumps::run(&resources, a),
         Command::Package(a) => package::run(&resources, a),
         Command::RollTurn(a) => roll_turn::run(&resources, a).map(|_| ()),
+        Command::Timing(a) => timing::run(&resources, a),
         Command::ModelDescription => {
             print!(
                 "{}",

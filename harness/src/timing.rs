@@ -1,0 +1,101 @@
+//! `vsdeha timing`: the speed figures the issues ask for, measured on this machine (wall clock,
+//! best of a few runs). Benchmarks, not tests: nothing here asserts a speed.
+
+use aircraft::flight::{Flight, IdealElevons};
+use aircraft::scenario::RollTurn;
+use aircraft::AircraftData;
+use clap::Args;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use std::path::Path;
+use std::time::Instant;
+use vsdeha::bench::{run_case, Scenario};
+use vsdeha::fmi::model::FmuModel;
+use vsdeha::fmi::vsdeha_model::{vr, VsdehaFmu};
+use vsdeha::motor::MotorModelKind;
+
+#[derive(Args)]
+pub struct TimingArgs {
+    /// repetitions of each measurement (the best is reported)
+    #[arg(long, default_value_t = 3)]
+    pub repeat: usize,
+}
+
+fn best<T>(n: usize, mut f: impl FnMut() -> Result<T, String>) -> Result<f64, String> {
+    let mut best = f64::INFINITY;
+    for _ in 0..n.max(1) {
+        let t = Instant::now();
+        f()?;
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    Ok(best)
+}
+
+/// The command profile of the FMU timing: steps and a hinge moment.
+fn inputs(t: f64) -> [f64; 2] {
+    let cmd = ((t * 0.5).floor() as i64 % 2) as f64 * (-4.6f64).to_radians();
+    [cmd, 500.0 * (t * 1.3).sin()]
+}
+
+pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
+    // 1. the bench cycle with the coupled dq motor (issue: ≥ 200× real time)
+    let mut scenario = Scenario::load(&resources.join("scenarios/bench-fig7-1.toml")).map_err(|e| e.to_string())?;
+    let mut case = scenario.cases[0].clone();
+    case.motor_model = Some(MotorModelKind::Dq);
+    scenario.cases = vec![case.clone()];
+    let wall = best(a.repeat, || run_case(resources, &scenario, &case, &mut |_| {}).map(|_| ()).map_err(|e| e.to_string()))?;
+    println!("VSDEHA bench cycle, dq motor coupled: {:.0} s simulated in {:.3} s → {:.0}× real time", scenario.duration_s, wall, scenario.duration_s / wall);
+
+    // 2. the FMU through the fmi crate against the same model in process (issue: ≤ 5 % cost)
+    let fmu = crate::package::package(resources, &std::env::temp_dir().join(format!("vsdeha-timing-{}", std::process::id())), None)?;
+    let import: Fmi2Import = fmi::import::from_path(&fmu).map_err(|e| e.to_string())?;
+    let (duration, h) = (20.0, 1e-3);
+    let n = (duration / h) as usize;
+    let in_process = best(a.repeat, || {
+        let mut m = VsdehaFmu::instantiate(&resources.to_path_buf())?;
+        m.initialize(0.0)?;
+        for k in 0..n {
+            let u = inputs(k as f64 * h);
+            m.set_real(vr::DEFLECTION_COMMAND, u[0])?;
+            m.set_real(vr::HINGE_MOMENT, u[1])?;
+            m.do_step(h)?;
+            std::hint::black_box(m.get_real(vr::DEFLECTION));
+        }
+        Ok(())
+    })?;
+    let via_fmi = best(a.repeat, || {
+        let mut inst = import.instantiate_cs("timing", false, false).map_err(|e| e.to_string())?;
+        Common::setup_experiment(&mut inst, None, 0.0, None).map_err(|e| format!("{e:?}"))?;
+        Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{e:?}"))?;
+        Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{e:?}"))?;
+        let mut out = [0.0];
+        for k in 0..n {
+            let t = k as f64 * h;
+            inst.set_real(&[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT], &inputs(t)).map_err(|e| format!("{e:?}"))?;
+            inst.do_step(t, h, true).map_err(|e| format!("{e:?}"))?;
+            inst.get_real(&[vr::DEFLECTION], &mut out).map_err(|e| format!("{e:?}"))?;
+            std::hint::black_box(out[0]);
+        }
+        Ok(())
+    })?;
+    println!(
+        "elevon VSDEHA, {duration} s at 1 ms steps: in process {in_process:.3} s ({:.0}× real time), through FMI {via_fmi:.3} s ({:.0}×): FMI costs {:+.1} %",
+        duration / in_process,
+        duration / via_fmi,
+        100.0 * (via_fmi / in_process - 1.0)
+    );
+    let _ = std::fs::remove_dir_all(fmu.parent().unwrap_or(Path::new("/nonexistent")));
+
+    // 3. the aircraft with ideal actuators through the roll-turn (issue: ≥ 1000× real time)
+    let rt = RollTurn::load(&resources.join("scenarios/roll-turn.toml"))?;
+    let data = AircraftData::load(&resources.join(&rt.aircraft))?;
+    let wall = best(a.repeat, || {
+        let mut f = Flight::new(data.clone(), rt.clone())?;
+        let mut el = IdealElevons::new(&data, rt.step_s, &f.trim);
+        f.run(&mut el, |s| {
+            std::hint::black_box(s.t);
+        })
+    })?;
+    println!("aircraft with ideal actuators, roll-turn: {:.0} s simulated in {:.4} s → {:.0}× real time", rt.duration_s, wall, rt.duration_s / wall);
+    Ok(())
+}
