@@ -127,7 +127,15 @@ fn coordinated_turn_rate_is_g_tan_phi_over_v() {
 #[test]
 fn ideal_actuator_response_time_matches_the_thesis() {
     let dt = 1e-3;
-    let mut a = IdealActuator::new(20.0, 0.02, dt, -0.5236, 0.5236, 150f64.to_radians(), 0.0);
+    let mut a = IdealActuator::new(
+        20.0,
+        0.02,
+        dt,
+        -std::f64::consts::FRAC_PI_6,
+        std::f64::consts::FRAC_PI_6,
+        150f64.to_radians(),
+        0.0,
+    );
     let target = (-4.6f64).to_radians();
     let mut t = 0.0;
     let mut response = None;

@@ -526,7 +526,7 @@ impl Vsdeha {
         // accept the step
         let v = y[i_v];
         let s = &mut self.state;
-        s.newton_iterations_max = s.newton_iterations_max.max(iterations as u32);
+        s.newton_iterations_max = s.newton_iterations_max.max(iterations);
         s.newton_iterations_total += iterations as u64;
         s.steps_total += 1;
         for k in 0..n {

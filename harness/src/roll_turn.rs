@@ -130,34 +130,6 @@ pub fn event_metrics(t: &[f64], cmd: &[f64], defl: &[f64], t0: f64, t1: f64) -> 
     (response, 100.0 * over / change.abs())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::event_metrics;
-
-    #[test]
-    fn first_order_with_delay_answers_in_0_17_s() {
-        let dt = 1e-3;
-        let t: Vec<f64> = (0..1000).map(|k| k as f64 * dt).collect();
-        let cmd: Vec<f64> = t
-            .iter()
-            .map(|&x| if x >= 0.1 { -0.08 } else { 0.0 })
-            .collect();
-        let defl: Vec<f64> = t
-            .iter()
-            .map(|&x| {
-                if x >= 0.12 {
-                    -0.08 * (1.0 - (-(x - 0.12) * 20.0).exp())
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        let (r, o) = event_metrics(&t, &cmd, &defl, 0.1, 0.6);
-        assert!((r.unwrap() - 0.17).abs() < 2e-3, "{r:?}");
-        assert_eq!(o, 0.0);
-    }
-}
-
 fn run_one(
     spec: &ActuatorSpec,
     data: &AircraftData,
@@ -512,4 +484,32 @@ pub fn run(resources: &Path, a: RollTurnArgs) -> Result<Vec<RunSummary>, String>
         a.out.display()
     );
     Ok(summaries)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::event_metrics;
+
+    #[test]
+    fn first_order_with_delay_answers_in_0_17_s() {
+        let dt = 1e-3;
+        let t: Vec<f64> = (0..1000).map(|k| k as f64 * dt).collect();
+        let cmd: Vec<f64> = t
+            .iter()
+            .map(|&x| if x >= 0.1 { -0.08 } else { 0.0 })
+            .collect();
+        let defl: Vec<f64> = t
+            .iter()
+            .map(|&x| {
+                if x >= 0.12 {
+                    -0.08 * (1.0 - (-(x - 0.12) * 20.0).exp())
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let (r, o) = event_metrics(&t, &cmd, &defl, 0.1, 0.6);
+        assert!((r.unwrap() - 0.17).abs() < 2e-3, "{r:?}");
+        assert_eq!(o, 0.0);
+    }
 }

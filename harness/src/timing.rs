@@ -39,20 +39,34 @@ fn inputs(t: f64) -> [f64; 2] {
 
 pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
     // 1. the bench cycle with the coupled dq motor (issue: ≥ 200× real time)
-    let mut scenario = Scenario::load(&resources.join("scenarios/bench-fig7-1.toml")).map_err(|e| e.to_string())?;
+    let mut scenario = Scenario::load(&resources.join("scenarios/bench-fig7-1.toml"))
+        .map_err(|e| e.to_string())?;
     let mut case = scenario.cases[0].clone();
     case.motor_model = Some(MotorModelKind::Dq);
     scenario.cases = vec![case.clone()];
-    let wall = best(a.repeat, || run_case(resources, &scenario, &case, &mut |_| {}).map(|_| ()).map_err(|e| e.to_string()))?;
-    println!("VSDEHA bench cycle, dq motor coupled: {:.0} s simulated in {:.3} s → {:.0}× real time", scenario.duration_s, wall, scenario.duration_s / wall);
+    let wall = best(a.repeat, || {
+        run_case(resources, &scenario, &case, &mut |_| {})
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    })?;
+    println!(
+        "VSDEHA bench cycle, dq motor coupled: {:.0} s simulated in {:.3} s → {:.0}× real time",
+        scenario.duration_s,
+        wall,
+        scenario.duration_s / wall
+    );
 
     // 2. the FMU through the fmi crate against the same model in process (issue: ≤ 5 % cost)
-    let fmu = crate::package::package(resources, &std::env::temp_dir().join(format!("vsdeha-timing-{}", std::process::id())), None)?;
+    let fmu = crate::package::package(
+        resources,
+        &std::env::temp_dir().join(format!("vsdeha-timing-{}", std::process::id())),
+        None,
+    )?;
     let import: Fmi2Import = fmi::import::from_path(&fmu).map_err(|e| e.to_string())?;
     let (duration, h) = (20.0, 1e-3);
     let n = (duration / h) as usize;
     let in_process = best(a.repeat, || {
-        let mut m = VsdehaFmu::instantiate(&resources.to_path_buf())?;
+        let mut m = VsdehaFmu::instantiate(resources)?;
         m.initialize(0.0)?;
         for k in 0..n {
             let u = inputs(k as f64 * h);
@@ -64,16 +78,20 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         Ok(())
     })?;
     let via_fmi = best(a.repeat, || {
-        let mut inst = import.instantiate_cs("timing", false, false).map_err(|e| e.to_string())?;
+        let mut inst = import
+            .instantiate_cs("timing", false, false)
+            .map_err(|e| e.to_string())?;
         Common::setup_experiment(&mut inst, None, 0.0, None).map_err(|e| format!("{e:?}"))?;
         Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{e:?}"))?;
         Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{e:?}"))?;
         let mut out = [0.0];
         for k in 0..n {
             let t = k as f64 * h;
-            inst.set_real(&[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT], &inputs(t)).map_err(|e| format!("{e:?}"))?;
+            inst.set_real(&[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT], &inputs(t))
+                .map_err(|e| format!("{e:?}"))?;
             inst.do_step(t, h, true).map_err(|e| format!("{e:?}"))?;
-            inst.get_real(&[vr::DEFLECTION], &mut out).map_err(|e| format!("{e:?}"))?;
+            inst.get_real(&[vr::DEFLECTION], &mut out)
+                .map_err(|e| format!("{e:?}"))?;
             std::hint::black_box(out[0]);
         }
         Ok(())
@@ -96,6 +114,11 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
             std::hint::black_box(s.t);
         })
     })?;
-    println!("aircraft with ideal actuators, roll-turn: {:.0} s simulated in {:.4} s → {:.0}× real time", rt.duration_s, wall, rt.duration_s / wall);
+    println!(
+        "aircraft with ideal actuators, roll-turn: {:.0} s simulated in {:.4} s → {:.0}× real time",
+        rt.duration_s,
+        wall,
+        rt.duration_s / wall
+    );
     Ok(())
 }

@@ -201,7 +201,8 @@ fn bad_calls_are_refused_and_reset_recovers() {
     assert!(inst.do_step(0.0, 1e-3, true).is_err());
     Common::reset(&mut inst).unwrap();
     start(&mut inst, 1.0);
-    let cases: Vec<(&str, Box<dyn Fn(&mut InstanceCS) -> bool>)> = vec![
+    type Refused = Box<dyn Fn(&mut InstanceCS) -> bool>;
+    let cases: Vec<(&str, Refused)> = vec![
         (
             "NaN input",
             Box::new(|i: &mut InstanceCS| {

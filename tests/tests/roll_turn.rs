@@ -17,15 +17,40 @@ fn roll_turn_completes_with_the_vsdeha_fmu_on_the_elevons() {
     let runs = run(&resources(), args).expect("both runs complete");
     assert_eq!(runs.len(), 2);
     for r in &runs {
-        assert!((r.max_bank_deg - 60.0).abs() <= 10.0, "{}: bank {}°", r.actuator, r.max_bank_deg);
-        assert!(r.altitude_dev_m <= 100.0, "{}: altitude off by {} m", r.actuator, r.altitude_dev_m);
-        assert!(r.final_bank_deg.abs() <= 3.0, "{}: ends at {}° of bank", r.actuator, r.final_bank_deg);
+        assert!(
+            (r.max_bank_deg - 60.0).abs() <= 10.0,
+            "{}: bank {}°",
+            r.actuator,
+            r.max_bank_deg
+        );
+        assert!(
+            r.altitude_dev_m <= 100.0,
+            "{}: altitude off by {} m",
+            r.actuator,
+            r.altitude_dev_m
+        );
+        assert!(
+            r.final_bank_deg.abs() <= 3.0,
+            "{}: ends at {}° of bank",
+            r.actuator,
+            r.final_bank_deg
+        );
     }
     let vsdeha = &runs[1];
     let loe = &vsdeha.surfaces["LOE"];
-    assert!(loe.energy_electrical_j.is_some_and(|e| e > 0.0), "the FMU reports its electrical energy");
-    assert!(runs[0].surfaces["LOE"].energy_electrical_j.is_none(), "the ideal actuator has no energy: null");
-    for file in ["summary.json", "ideal/timeseries.csv", "vsdeha/timeseries.csv"] {
+    assert!(
+        loe.energy_electrical_j.is_some_and(|e| e > 0.0),
+        "the FMU reports its electrical energy"
+    );
+    assert!(
+        runs[0].surfaces["LOE"].energy_electrical_j.is_none(),
+        "the ideal actuator has no energy: null"
+    );
+    for file in [
+        "summary.json",
+        "ideal/timeseries.csv",
+        "vsdeha/timeseries.csv",
+    ] {
         assert!(out.join(file).is_file(), "{file} written");
     }
     let _ = std::fs::remove_dir_all(out);

@@ -360,7 +360,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// Serialised state: magic, phase, last successful time, stop time, model bytes.
     pub fn save(&mut self) -> Result<Vec<u8>, Status> {
-        if let Err(s) = self.require(
+        self.require(
             "fmi2GetFMUstate",
             &[
                 Phase::InitializationMode,
@@ -368,9 +368,7 @@ impl<M: FmuModel> Instance<M> {
                 Phase::StepFailed,
                 Phase::Terminated,
             ],
-        ) {
-            return Err(s);
-        }
+        )?;
         let model = match self.model.save_state() {
             Ok(b) => b,
             Err(e) => return Err(self.error(format!("fmi2GetFMUstate: {e}"))),

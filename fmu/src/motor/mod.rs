@@ -55,7 +55,7 @@ pub enum MotorModelKind {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Drive {
     Dq(Box<dq::DqDrive>),
-    Reduced(reduced::ReducedDrive),
+    Reduced(Box<reduced::ReducedDrive>),
 }
 
 /// What the drive reports after a step.
@@ -73,10 +73,10 @@ impl Drive {
                 params.clone(),
                 initial_speed_rad_s,
             ))),
-            MotorModelKind::Reduced => Drive::Reduced(reduced::ReducedDrive::new(
+            MotorModelKind::Reduced => Drive::Reduced(Box::new(reduced::ReducedDrive::new(
                 params.clone(),
                 initial_speed_rad_s,
-            )),
+            ))),
         }
     }
 

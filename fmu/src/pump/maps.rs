@@ -127,6 +127,9 @@ pub fn select(
     }
 }
 
+/// Pressure axis, flow axis and values of one map file.
+type MapFile = (Vec<f64>, Vec<f64>, Vec<Vec<f64>>);
+
 impl PumpMaps {
     /// Generates the four maps for a set of units over a grid.
     pub fn generate(units: &[UnitCurve], spec: MapSpec, losses: Option<&LossTables>) -> Self {
@@ -228,9 +231,7 @@ impl PumpMaps {
         })?;
         let spec: MapSpec =
             serde_json::from_str(&spec_text).map_err(|e| ModelError::parse(&spec_path, e))?;
-        let load = |name: &str,
-                    scale: f64|
-         -> Result<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>), ModelError> {
+        let load = |name: &str, scale: f64| -> Result<MapFile, ModelError> {
             let path = dir.join(name);
             let (header, rows) = read_csv(&path)?;
             let flows = header
