@@ -91,7 +91,6 @@ pub fn linearise(data: &AircraftData, t: &Trim, canard_ratio: f64) -> Derivative
     s_p.rate_body_rad_s.x = h;
     let (_, mp, _) = loads(&s_p, 0.0, 0.0);
     let (_, mda, _) = loads(&base, 0.0, h);
-    let _ = f0;
     Derivatives {
         z_alpha: (fa.z - f0.z) / h / (i.mass_kg * v),
         m_alpha: (ma.y - m0.y) / h / i.iyy_kg_m2,

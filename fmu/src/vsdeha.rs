@@ -19,7 +19,7 @@ use crate::hydraulics::friction::LuGre;
 use crate::hydraulics::network::{self, Assembly, Port, Vector, MAX_UNKNOWNS};
 use crate::hydraulics::seat_valve::SeatValve;
 use crate::motor::{Drive, MotorParams};
-use crate::pump::curve::{combination_speed, combination_units};
+use crate::pump::curve::combination_speed;
 use crate::pump::{PumpMaps, UnitCurve};
 use crate::ModelError;
 use serde::{Deserialize, Serialize};
@@ -73,7 +73,8 @@ pub struct VsdehaState {
     pub pump_torque_nm: f64,
     pub electrical_power_w: f64,
     pub energy: EnergyLedger,
-    pub initial_stored_j: (f64, f64),
+    /// compression energy at the start, J
+    pub initial_stored_j: f64,
     pub newton_iterations_max: u32,
     pub newton_iterations_total: u64,
     pub steps_total: u64,
@@ -163,7 +164,7 @@ impl Vsdeha {
             v.state.retract_pressure_pa =
                 (p_t * c.area_extend_m2 - initial_force_n) / c.area_retract_m2;
         }
-        v.state.initial_stored_j = (v.compression_energy(), 0.0);
+        v.state.initial_stored_j = v.compression_energy();
         v
     }
 
@@ -199,7 +200,7 @@ impl Vsdeha {
             pump_torque_nm: 0.0,
             electrical_power_w: 0.0,
             energy: EnergyLedger::default(),
-            initial_stored_j: (0.0, 0.0),
+            initial_stored_j: 0.0,
             newton_iterations_max: 0,
             newton_iterations_total: 0,
             steps_total: 0,
@@ -211,7 +212,7 @@ impl Vsdeha {
             motor: data.motor.clone(),
             state,
         };
-        v.state.initial_stored_j = (v.compression_energy(), 0.0);
+        v.state.initial_stored_j = v.compression_energy();
         v
     }
 
@@ -609,9 +610,8 @@ impl Vsdeha {
         e.end_stop_j -= f_stop * v * dt;
         e.kinetic_change_j = 0.5 * cyl.mass_kg * v * v;
         s.pump_torque_nm = torque;
-        let _ = omega;
         let stored = self.compression_energy();
-        self.state.energy.compression_stored_change_j = stored - self.state.initial_stored_j.0;
+        self.state.energy.compression_stored_change_j = stored - self.state.initial_stored_j;
         self.state.energy.drive = *self.state.drive.energy();
     }
 
@@ -663,10 +663,6 @@ impl Vsdeha {
         }
     }
 
-    pub fn pump_torque_nm(&self) -> f64 {
-        self.state.pump_torque_nm
-    }
-
     pub fn speed_rad_s(&self) -> f64 {
         self.state.drive.speed_rad_s()
     }
@@ -678,10 +674,6 @@ impl Vsdeha {
 
     pub fn locked(&self) -> bool {
         self.state.demand.1
-    }
-
-    pub fn units_active_iter(&self) -> impl Iterator<Item = usize> + '_ {
-        combination_units(self.state.active_units as usize, self.n_units())
     }
 }
 

@@ -29,12 +29,4 @@ impl Direction {
             Direction::Hold
         }
     }
-
-    pub fn sign(self) -> f64 {
-        match self {
-            Direction::Hold => 0.0,
-            Direction::Extend => 1.0,
-            Direction::Retract => -1.0,
-        }
-    }
 }

@@ -226,7 +226,6 @@ mod tests {
     fn backward_euler_is_stable_for_stiff_volume() {
         let (c, k, dt) = (1e-6 / 1.5e9, 2.7e-7, 1e-3);
         let (mut p, p_src) = (0.0_f64, 1.0e7);
-        let one = Vector::from_element(1.0);
         let tol = Vector::from_element(1.0);
         for _ in 0..50 {
             let p_old = p;
@@ -245,7 +244,6 @@ mod tests {
                 },
             );
             p = sol.y[0];
-            let _ = one;
         }
         assert!((p - p_src).abs() < 1.0, "{p}");
     }

@@ -143,10 +143,6 @@ impl SeatValve {
         }
     }
 
-    pub fn commanded(&self) -> bool {
-        self.command
-    }
-
     /// Flow from port 1 to port 2 for a drop `dp` = p1 − p2.
     pub fn flow(&self, density: f64, dp: f64) -> Flow {
         let open = self.opening();

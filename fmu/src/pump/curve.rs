@@ -109,14 +109,6 @@ impl UnitCurve {
         )
     }
 
-    /// Internal leakage k_vin = (ωD − q)/Δp (eq. 5.15) at an operating point.
-    pub fn leakage_coefficient(&self, omega: f64, p: f64) -> f64 {
-        if p.abs() < 1.0 {
-            return 0.0;
-        }
-        (self.ideal_a() * omega - self.flow(omega, p).0) / p
-    }
-
     /// Shaft torque at speed ω and differential p. Never below the ideal D_eff·p/2π for p > 0,
     /// so shaft power always exceeds hydraulic power.
     pub fn torque(&self, omega: f64, p: f64) -> f64 {
@@ -125,11 +117,6 @@ impl UnitCurve {
         let t = ideal + self.c0 * omega + self.d0 + self.d1 * p_pos;
         // below zero differential (suction above outlet) the unit motors a little: ideal only
         t + (p - p_pos) * self.ideal_a()
-    }
-
-    /// Speed needed for flow q at differential p.
-    pub fn speed_for(&self, q: f64, p: f64) -> f64 {
-        (q - self.b(p)) / self.a(p)
     }
 
     /// The same unit scaled to another displacement: flows, leakage and losses scale with it.
@@ -205,11 +192,4 @@ pub fn thesis_label_to_mask(label: u32) -> usize {
         7 => 0b111,
         _ => 0,
     }
-}
-
-/// Inverse of [`thesis_label_to_mask`].
-pub fn mask_to_thesis_label(mask: usize) -> u32 {
-    (1..=7)
-        .find(|&l| thesis_label_to_mask(l) == mask)
-        .unwrap_or(0)
 }

@@ -2,7 +2,6 @@
 //! reconstructed flow and torque curves, the map generator, and the pump-unit state.
 
 pub mod curve;
-pub mod dhp;
 pub mod fit;
 pub mod maps;
 pub mod thesis_tables;
