@@ -24,13 +24,20 @@ pub fn allocate(symmetric: f64, antisymmetric: f64, rudder: f64, canard_ratio: f
     d
 }
 
+/// Share of the load-factor command in the pitch channel: 0 below Mach 0.58, 1 above 0.62.
+pub fn load_factor_weight(mach: f64) -> f64 {
+    ((mach - 0.58) / 0.04).clamp(0.0, 1.0)
+}
+
 /// Pilot commands to the FCS.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct PilotCommand {
     /// wind-axis roll rate, rad/s
     pub roll_rate_rad_s: f64,
-    /// body pitch rate, rad/s
+    /// body pitch rate, rad/s: the pitch command below Mach 0.58
     pub pitch_rate_rad_s: f64,
+    /// normal load factor, g: the pitch command above Mach 0.62 (blended in between, as ADMIRE)
+    pub load_factor: f64,
     pub throttle: f64,
 }
 
@@ -138,11 +145,19 @@ impl FlightControl {
         rate_body: &Vector3<f64>,
     ) -> Surfaces {
         let q = rate_body.y;
-        // pitch: α and q feedback stabilise the unstable airframe; the integral makes q track
-        self.q_integral = (self.q_integral + (q - cmd.pitch_rate_rad_s) * dt).clamp(-0.5, 0.5);
+        // pitch: α and q feedback stabilise the unstable airframe; the integral makes the pitch
+        // command track: pitch rate at low Mach, load factor (as g·Δn/V, a pitch-rate
+        // equivalent) above, blended between Mach 0.58 and 0.62
+        let w = load_factor_weight(obs.condition.mach);
+        let v = obs.condition.airspeed_m_s.max(1.0);
+        let tracking = (1.0 - w) * (q - cmd.pitch_rate_rad_s)
+            + w * crate::G / v * (obs.load_factor - cmd.load_factor);
+        self.q_integral = (self.q_integral + tracking * dt).clamp(-0.5, 0.5);
         let sym = self.trim_surface
             + self.k_alpha * (obs.condition.alpha_rad - self.trim_alpha)
-            + self.k_q * (q - cmd.pitch_rate_rad_s)
+            + self.k_q
+                * (q - (1.0 - w) * cmd.pitch_rate_rad_s
+                    + w * crate::G / v * (obs.load_factor - cmd.load_factor))
             + self.k_q_integral * self.q_integral;
         // roll: wind-axis roll rate by feed-forward through the roll damping (a stick step gives
         // an elevon step, as the −4.6° LOE command of thesis §7.4.1), trimmed by a slow integral

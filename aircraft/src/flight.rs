@@ -126,19 +126,25 @@ impl Flight {
                 .clamp(-max_p, max_p)
         };
         let v = obs.condition.airspeed_m_s;
-        let pitch_rate = if p.hold_altitude {
-            // pull for the turn (q = g·tanφ·sinφ / V in a level turn) plus altitude correction
+        let (pitch_rate, load_factor) = if p.hold_altitude {
+            // pull for the turn (q = g·tanφ·sinφ / V in a level turn) plus altitude correction;
+            // the same demand as load factor (1/cosφ in a level turn) for the high-Mach law
             let phi = obs.roll_rad;
+            let cos_phi = phi.cos().max(0.3);
             let turn = crate::G * phi.tan() * phi.sin() / v;
             let climb_cmd = p.altitude_gain_per_s * (self.trim.altitude_m - obs.altitude_m);
             let vertical_acc = p.climb_rate_gain_per_s * (climb_cmd - obs.climb_rate_m_s);
-            turn + vertical_acc / (v * phi.cos().max(0.3))
+            (
+                turn + vertical_acc / (v * cos_phi),
+                (1.0 + vertical_acc / crate::G) / cos_phi,
+            )
         } else {
-            0.0
+            (0.0, 1.0)
         };
         PilotCommand {
             roll_rate_rad_s: roll_rate,
             pitch_rate_rad_s: pitch_rate,
+            load_factor,
             throttle: self.trim.throttle,
         }
     }

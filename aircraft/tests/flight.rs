@@ -149,3 +149,34 @@ fn ideal_actuator_response_time_matches_the_thesis() {
     let r = response.unwrap();
     assert!(((r - 0.168) / 0.168).abs() < 0.10, "{r} s");
 }
+
+/// Above Mach 0.62 the pitch channel commands load factor (ADMIRE): at Mach 0.8 a 45° level turn
+/// holds its altitude with the load factor at 1/cos 45° = 1.41 g.
+#[test]
+fn load_factor_command_at_high_mach_holds_a_level_turn() {
+    let d = data();
+    let mut s = scenario(45.0, 20.0, true);
+    s.mach = 0.8;
+    let mut f = Flight::new(d.clone(), s).unwrap();
+    let h0 = f.trim.altitude_m;
+    let mut el = IdealElevons::new(&d, 1e-3, &f.trim);
+    let mut worst: f64 = 0.0;
+    let mut tail = Vec::new();
+    f.run(&mut el, |x| {
+        assert!(
+            x.obs.condition.mach > 0.62,
+            "stays in the load-factor regime"
+        );
+        worst = worst.max((x.obs.altitude_m - h0).abs());
+        if x.t > 15.0 {
+            tail.push(x.obs.load_factor);
+        }
+    })
+    .unwrap();
+    let n = tail.iter().sum::<f64>() / tail.len() as f64;
+    assert!(worst < 50.0, "altitude strayed {worst} m");
+    assert!(
+        (n - 2f64.sqrt()).abs() < 0.05 * 2f64.sqrt(),
+        "load factor {n}"
+    );
+}
