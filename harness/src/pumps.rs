@@ -27,10 +27,11 @@ pub struct PumpsArgs {
     dry_run: bool,
 }
 
-/// The map sets this project ships: (directory, unit names, min rpm, max rpm).
-pub const MAP_SETS: [(&str, &[&str], f64, f64); 2] = [
-    ("bench", &["p1_2.5", "p2_4", "p3_6"], 0.0, 0.0),
-    ("pair_3_6", &["u_3", "p3_6"], 500.0, 1610.0),
+/// The map sets this project ships: (directory, unit names, speed range in rpm; None: the
+/// command's --min-rpm/--max-rpm, whose defaults are Table 6.4's extremes).
+pub const MAP_SETS: [(&str, &[&str], Option<(f64, f64)>); 2] = [
+    ("bench", &["p1_2.5", "p2_4", "p3_6"], None),
+    ("pair_3_6", &["u_3", "p3_6"], Some((500.0, 1610.0))),
 ];
 
 pub fn run(resources: &Path, a: PumpsArgs) -> Result<(), String> {
@@ -92,12 +93,8 @@ pub fn run(resources: &Path, a: PumpsArgs) -> Result<(), String> {
         .unwrap_or_default(),
     )
     .map_err(|e| e.to_string())?;
-    for (dir, names, min_rpm, max_rpm) in MAP_SETS {
-        let (lo, hi) = if dir == "bench" {
-            (a.min_rpm, a.max_rpm)
-        } else {
-            (min_rpm, max_rpm)
-        };
+    for (dir, names, range) in MAP_SETS {
+        let (lo, hi) = range.unwrap_or((a.min_rpm, a.max_rpm));
         let set: Vec<_> = names.iter().map(|n| named[*n].clone()).collect();
         let maps = PumpMaps::generate(&set, grid(lo, hi), Some(&losses));
         let comment =
