@@ -93,7 +93,7 @@ impl RollTurn {
         let s: RollTurn = toml::from_str(&text).map_err(|e| {
             let line = e
                 .span()
-                .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
                 .unwrap_or(0);
             format!("{}: line {line}: {}", path.display(), e.message())
         })?;

@@ -107,7 +107,7 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(
     toml::from_str(text).map_err(|e| {
         let line = e
             .span()
-            .map(|s| text[..s.start.min(text.len())].lines().count().max(1));
+            .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
         let msg = e.message().to_string();
         match line {
             Some(l) => ModelError::parse(path, format!("line {l}: {msg}")),
@@ -171,5 +171,26 @@ impl VsdehaConfig {
             return Err("field 'motor.substeps' must be at least 1".into());
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A bad field names its file, its line and itself.
+    #[test]
+    fn toml_errors_name_the_line_and_the_field() {
+        #[derive(Debug, serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        #[allow(dead_code)]
+        struct T {
+            a: f64,
+            b: f64,
+        }
+        let e = parse_toml::<T>(Path::new("s.toml"), "a = 1.0\nb = \"x\"\n").unwrap_err().to_string();
+        assert!(e.contains("s.toml") && e.contains("line 2"), "{e}");
+        let e = parse_toml::<T>(Path::new("s.toml"), "a = 1.0\nb = 2.0\nc = 3.0\n").unwrap_err().to_string();
+        assert!(e.contains("line 3") && e.contains("`c`"), "{e}");
     }
 }
