@@ -188,9 +188,13 @@ mod tests {
             a: f64,
             b: f64,
         }
-        let e = parse_toml::<T>(Path::new("s.toml"), "a = 1.0\nb = \"x\"\n").unwrap_err().to_string();
+        let e = parse_toml::<T>(Path::new("s.toml"), "a = 1.0\nb = \"x\"\n")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("s.toml") && e.contains("line 2"), "{e}");
-        let e = parse_toml::<T>(Path::new("s.toml"), "a = 1.0\nb = 2.0\nc = 3.0\n").unwrap_err().to_string();
+        let e = parse_toml::<T>(Path::new("s.toml"), "a = 1.0\nb = 2.0\nc = 3.0\n")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("line 3") && e.contains("`c`"), "{e}");
     }
 }

@@ -29,7 +29,8 @@ pub struct PumpsArgs {
 
 /// The map sets this project ships: (directory, unit names, speed range in rpm; None: the
 /// command's --min-rpm/--max-rpm, whose defaults are Table 6.4's extremes).
-pub const MAP_SETS: [(&str, &[&str], Option<(f64, f64)>); 2] = [
+pub type MapSet = (&'static str, &'static [&'static str], Option<(f64, f64)>);
+pub const MAP_SETS: [MapSet; 2] = [
     ("bench", &["p1_2.5", "p2_4", "p3_6"], None),
     ("pair_3_6", &["u_3", "p3_6"], Some((500.0, 1610.0))),
 ];

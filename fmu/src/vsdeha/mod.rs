@@ -1,0 +1,332 @@
+//! The VSDEHA (§5.1, Figures 5.1/5.2) composed from its components.
+//!
+//! Hydraulic nodes: one outlet volume per pump unit, the supply line, the extend side and the
+//! retract side of the cylinder; the pressurised return line is a fixed-pressure boundary (the
+//! bench's HPU with its accumulator, §6.1). The piston velocity is solved together with the
+//! pressures, implicitly; position, friction bristles, valves and the drive are stepped around
+//! that solve.
+
+mod circuit;
+mod signals;
+
+use crate::config::{UnitsFile, VsdehaConfig};
+use crate::control::assistive_load;
+use crate::control::delay_control::DelayControl;
+use crate::control::position_controller::{FlowDemand, PositionController};
+use crate::control::pump_unit_selector;
+use crate::control::valve_selector::{ManifoldCommand, ValveSelector};
+use crate::control::Direction;
+use crate::energy::EnergyLedger;
+use crate::hydraulics::flow::{orifice_then_throttle, turbulent, Flow};
+use crate::hydraulics::friction::LuGre;
+use crate::hydraulics::network::{self, Assembly, Port, Vector, MAX_UNKNOWNS};
+use crate::hydraulics::seat_valve::SeatValve;
+use crate::motor::{Drive, MotorParams};
+use crate::pump::curve::combination_speed;
+use crate::pump::{PumpMaps, UnitCurve};
+use crate::ModelError;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use std::sync::Arc;
+
+/// Inputs held over a step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RodInput {
+    /// rod position reference from the stroke's retracted end, m
+    pub position_reference_m: f64,
+    /// external force on the rod, positive resisting extension, N
+    pub external_force_n: f64,
+    /// load stiffness adding k·x to that force (spring load of §7.3), N/m
+    pub load_stiffness_n_m: f64,
+}
+
+/// Everything that changes in time. Serialisable: an FMU state is this struct.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VsdehaState {
+    pub time_s: f64,
+    pub position_m: f64,
+    pub velocity_m_s: f64,
+    pub friction: LuGre,
+    pub unit_pressure_pa: Vec<f64>,
+    pub supply_pressure_pa: f64,
+    pub extend_pressure_pa: f64,
+    pub retract_pressure_pa: f64,
+    pub pump_valves: Vec<SeatValve>,
+    pub manifold_valves: Vec<SeatValve>,
+    pub drive: Drive,
+    pub controller: PositionController,
+    pub selector: ValveSelector,
+    pub manifold_delay: DelayControl,
+    pub pump_delay: DelayControl,
+    pub next_control_s: f64,
+    pub speed_command_rad_s: f64,
+    pub demand: (f64, bool),
+    pub assistive: bool,
+    pub active_units: u8,
+    pub manifold_command: [bool; 6],
+    pub unit_flow_m3_s: Vec<f64>,
+    pub pump_torque_nm: f64,
+    pub electrical_power_w: f64,
+    pub energy: EnergyLedger,
+    /// compression energy at the start, J
+    pub initial_stored_j: f64,
+    pub newton_iterations_max: u32,
+    pub newton_iterations_total: u64,
+    pub steps_total: u64,
+}
+
+/// The actuator: fixed data plus state.
+#[derive(Debug, Clone)]
+pub struct Vsdeha {
+    pub config: VsdehaConfig,
+    pub units: Vec<UnitCurve>,
+    pub maps: Arc<PumpMaps>,
+    pub motor: MotorParams,
+    pub state: VsdehaState,
+}
+
+/// Data loaded once from `resources/` and shared by every instance built from it.
+#[derive(Debug, Clone)]
+pub struct VsdehaData {
+    pub units: Vec<UnitCurve>,
+    pub maps: Arc<PumpMaps>,
+    pub motor: MotorParams,
+}
+
+impl VsdehaData {
+    pub fn load(config: &VsdehaConfig, resources: &Path) -> Result<Self, ModelError> {
+        let units_path = resources.join(&config.pump.units_file);
+        let file: UnitsFile = crate::config::read_toml(&units_path)?;
+        let units = config
+            .pump
+            .units
+            .iter()
+            .map(|name| {
+                file.units.get(name).cloned().ok_or_else(|| {
+                    ModelError::parse(
+                        &units_path,
+                        format!("no unit named '{name}' (config pump.units)"),
+                    )
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let maps = PumpMaps::read_csv(&resources.join(&config.pump.maps_dir))?;
+        let mut motor = MotorParams::load(&resources.join(&config.motor.dir))?;
+        motor.load_inertia_kg_m2 = config.pump.inertia_kg_m2;
+        motor.speed_reference_filter = config.motor.speed_reference_filter;
+        Ok(VsdehaData {
+            units,
+            maps: Arc::new(maps),
+            motor,
+        })
+    }
+}
+
+impl Vsdeha {
+    /// Builds an actuator at rest at `initial_position_m`, every line at return pressure but the
+    /// side that carries `initial_force_n` (positive: the extend side), so the locked cylinder
+    /// starts in equilibrium with its load.
+    pub fn new_loaded(
+        config: VsdehaConfig,
+        data: &VsdehaData,
+        initial_position_m: f64,
+        initial_force_n: f64,
+    ) -> Self {
+        let mut v = Self::new(config, data, initial_position_m);
+        let (p_t, c) = (v.config.return_pressure_pa, v.config.cylinder);
+        if initial_force_n >= 0.0 {
+            v.state.extend_pressure_pa =
+                (initial_force_n + p_t * c.area_retract_m2) / c.area_extend_m2;
+        } else {
+            v.state.retract_pressure_pa =
+                (p_t * c.area_extend_m2 - initial_force_n) / c.area_retract_m2;
+        }
+        v.state.initial_stored_j = v.compression_energy();
+        v
+    }
+
+    /// Builds an actuator at rest at `initial_position_m`, every line at return pressure.
+    pub fn new(config: VsdehaConfig, data: &VsdehaData, initial_position_m: f64) -> Self {
+        let n = data.units.len();
+        let p_t = config.return_pressure_pa;
+        let idle = config.pump.idle_speed_rad_s;
+        let c = &config.control;
+        let state = VsdehaState {
+            time_s: 0.0,
+            position_m: initial_position_m,
+            velocity_m_s: 0.0,
+            friction: LuGre::default(),
+            unit_pressure_pa: vec![p_t; n],
+            supply_pressure_pa: p_t,
+            extend_pressure_pa: p_t,
+            retract_pressure_pa: p_t,
+            pump_valves: vec![SeatValve::new(config.pump_valve); n],
+            manifold_valves: vec![SeatValve::new(config.manifold.valve); 6],
+            drive: Drive::new(config.motor.model, &data.motor, idle),
+            controller: PositionController::default(),
+            selector: ValveSelector::default(),
+            manifold_delay: DelayControl::new(6, c.manifold_sync_delay_s, 0.0),
+            pump_delay: DelayControl::new(n, 0.0, c.pump_sync_delay_s),
+            next_control_s: 0.0,
+            speed_command_rad_s: idle,
+            demand: (0.0, true),
+            assistive: false,
+            active_units: 0,
+            manifold_command: [false; 6],
+            unit_flow_m3_s: vec![0.0; n],
+            pump_torque_nm: 0.0,
+            electrical_power_w: 0.0,
+            energy: EnergyLedger::default(),
+            initial_stored_j: 0.0,
+            newton_iterations_max: 0,
+            newton_iterations_total: 0,
+            steps_total: 0,
+        };
+        let mut v = Vsdeha {
+            config,
+            units: data.units.clone(),
+            maps: data.maps.clone(),
+            motor: data.motor.clone(),
+            state,
+        };
+        v.state.initial_stored_j = v.compression_energy();
+        v
+    }
+
+    fn n_units(&self) -> usize {
+        self.units.len()
+    }
+
+    /// External load force on the rod, N, and its gradient with position.
+    fn load_force(input: &RodInput, x: f64) -> (f64, f64) {
+        (
+            input.external_force_n + input.load_stiffness_n_m * x,
+            input.load_stiffness_n_m,
+        )
+    }
+
+    /// Runs the control chain of Figure 5.8 once.
+    fn control(&mut self, input: &RodInput) {
+        let cfg = &self.config;
+        let s = &mut self.state;
+        let t = s.time_s;
+        let demand: FlowDemand = s.controller.step(
+            &cfg.control.position,
+            cfg.control.sample_period_s,
+            input.position_reference_m,
+            s.position_m,
+        );
+        s.demand = (demand.flow_m3_s, demand.locked);
+        let system_pressure = s.extend_pressure_pa.max(s.retract_pressure_pa);
+        let idle = cfg.pump.idle_speed_rad_s;
+        let pump = pump_unit_selector::select(
+            &self.maps,
+            &self.units,
+            system_pressure,
+            demand.flow_m3_s,
+            idle,
+        );
+        let wanted_direction = if pump.combination == 0 {
+            Direction::Hold
+        } else {
+            Direction::from_flow(demand.flow_m3_s)
+        };
+        let (direction, combination) = s.selector.step(
+            t,
+            cfg.control.min_valve_change_interval_s,
+            wanted_direction,
+            pump.combination,
+        );
+        // assistive-load block; the locker resets it
+        let external_load = s.extend_pressure_pa * cfg.cylinder.area_extend_m2
+            - s.retract_pressure_pa * cfg.cylinder.area_retract_m2;
+        s.assistive = cfg.control.assistive_load_enabled
+            && !demand.locked
+            && assistive_load::is_assistive(external_load, demand.flow_m3_s);
+        let manifold = ManifoldCommand::for_direction(direction, s.assistive).as_array();
+        s.manifold_command
+            .copy_from_slice(s.manifold_delay.step(t, &manifold));
+        let units: Vec<bool> = (0..self.units.len())
+            .map(|k| combination as usize & (1 << k) != 0)
+            .collect();
+        let delayed = s.pump_delay.step(t, &units);
+        s.active_units = delayed
+            .iter()
+            .enumerate()
+            .fold(0u8, |m, (k, &on)| if on { m | (1 << k) } else { m });
+        // motor speed for the accepted combination (the speed map's value at this demand)
+        s.speed_command_rad_s = if combination == 0 {
+            idle
+        } else {
+            let q = demand
+                .flow_m3_s
+                .abs()
+                .min(*self.maps.flows_m3_s.last().unwrap_or(&0.0));
+            combination_speed(&self.units, combination as usize, q, system_pressure).clamp(
+                self.maps.spec.min_speed_rad_s,
+                self.maps.spec.max_speed_rad_s,
+            )
+        };
+    }
+
+    /// Advances one internal step.
+    fn internal_step(&mut self, dt: f64, input: &RodInput) {
+        if self.state.time_s + 1e-12 >= self.state.next_control_s {
+            self.control(input);
+            self.state.next_control_s += self.config.control.sample_period_s;
+        }
+        let s = &mut self.state;
+        let manifold = s.manifold_command;
+        for (valve, &cmd) in s.manifold_valves.iter_mut().zip(manifold.iter()) {
+            valve.step(dt, cmd);
+        }
+        for (k, valve) in s.pump_valves.iter_mut().enumerate() {
+            valve.step(dt, s.active_units & (1 << k) != 0);
+        }
+        let load_torque = s.pump_torque_nm;
+        let out = s.drive.step(
+            dt,
+            self.config.motor.substeps,
+            s.speed_command_rad_s,
+            load_torque,
+        );
+        s.electrical_power_w = out.electrical_power_w;
+        let omega = out.speed_rad_s;
+        let forces = self.solve_hydraulics(dt, omega, input);
+        self.account(dt, omega, forces);
+        self.state.time_s += dt;
+    }
+
+    /// Advances by `dt` (any length) in internal steps of exactly `config.step_s`; a length that
+    /// is not a whole number of internal steps ends with one shorter step. Ten calls of 1 ms
+    /// therefore run the very same internal steps as one call of 10 ms.
+    pub fn advance(&mut self, dt: f64, input: &RodInput) {
+        let h = self.config.step_s;
+        let ratio = dt / h;
+        let whole = ratio.round();
+        let (n, rest) = if (ratio - whole).abs() < 1e-9 {
+            (whole as usize, 0.0)
+        } else {
+            (ratio.floor() as usize, dt - ratio.floor() * h)
+        };
+        for _ in 0..n {
+            self.internal_step(h, input);
+        }
+        if rest > 1e-12 {
+            self.internal_step(rest, input);
+        }
+    }
+
+    pub fn speed_rad_s(&self) -> f64 {
+        self.state.drive.speed_rad_s()
+    }
+
+    /// Unit combination for which the pump valves are energised (bit mask).
+    pub fn active_units(&self) -> u8 {
+        self.state.active_units
+    }
+
+    pub fn locked(&self) -> bool {
+        self.state.demand.1
+    }
+}
