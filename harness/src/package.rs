@@ -4,7 +4,7 @@
 use clap::Args;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use vsdeha::fmi::model::{Causality, FmuModel, VarType};
+use vsdeha::fmi::model::FmuModel;
 use vsdeha::fmi::model_description::model_description;
 use vsdeha::fmi::vsdeha_model::VsdehaFmu;
 
@@ -119,17 +119,7 @@ pub fn documentation_html() -> String {
     let info = VsdehaFmu::info();
     let mut rows = String::new();
     for v in VsdehaFmu::variables() {
-        let causality = match v.causality {
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Parameter => "parameter",
-            Causality::Local => "local",
-        };
-        let t = match v.var_type {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-        };
+        let (causality, t) = (v.causality.as_str(), v.var_type.as_str());
         let start = v.start.map(|s| format!("{s}")).unwrap_or_default();
         rows.push_str(&format!(
             "<tr><td>{}</td><td>{}</td><td>{causality}</td><td>{t}</td><td>{}</td><td>{start}</td><td>{}</td></tr>\n",

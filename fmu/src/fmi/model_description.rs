@@ -2,7 +2,7 @@
 //! XML and the code cannot disagree; the committed file at the repository root is this output,
 //! checked by a test.
 
-use super::model::{Causality, FmuModel, Initial, VarType, Variability};
+use super::model::{Causality, FmuModel, Initial, VarType};
 use std::fmt::Write;
 
 fn esc(s: &str) -> String {
@@ -82,18 +82,8 @@ pub fn model_description<M: FmuModel>() -> String {
     let _ = writeln!(x, "  <ModelVariables>");
     let mut outputs = Vec::new();
     for (i, v) in vars.iter().enumerate() {
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-        };
-        let variability = match v.variability {
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        };
+        let causality = v.causality.as_str();
+        let variability = v.variability.as_str();
         let initial = match v.initial {
             Some(Initial::Exact) => r#" initial="exact""#,
             Some(Initial::Calculated) => r#" initial="calculated""#,
@@ -138,11 +128,7 @@ pub fn model_description<M: FmuModel>() -> String {
             };
             let _ = write!(attrs, r#" start="{s}""#);
         }
-        let tag = match v.var_type {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-        };
+        let tag = v.var_type.as_str();
         let _ = writeln!(x, "      <{tag}{attrs}/>");
         let _ = writeln!(x, "    </ScalarVariable>");
     }
