@@ -60,6 +60,10 @@ pub struct ControlConfig {
     pub manifold_sync_delay_s: f64,
     pub pump_sync_delay_s: f64,
     pub assistive_load_enabled: bool,
+    /// hold a supply valve closed until the supply line reaches the chamber's pressure (not in
+    /// the thesis; on for the surface actuator, see resources/vsdeha/elevon.toml)
+    #[serde(default)]
+    pub supply_pressure_gate: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -4,8 +4,8 @@
 use super::*;
 
 /// Indices of the manifold valves.
-const SUPPLY_EXT: usize = 0;
-const SUPPLY_RET: usize = 1;
+pub(super) const SUPPLY_EXT: usize = 0;
+pub(super) const SUPPLY_RET: usize = 1;
 const RETURN_EXT: usize = 2;
 const RETURN_RET: usize = 3;
 const BRAKE_EXT: usize = 4;

@@ -7,6 +7,7 @@
 //! that solve.
 
 mod circuit;
+use circuit::{SUPPLY_EXT, SUPPLY_RET};
 mod signals;
 
 use crate::config::{UnitsFile, VsdehaConfig};
@@ -237,13 +238,29 @@ impl Vsdeha {
             wanted_direction,
             pump.combination,
         );
-        // assistive-load block; the locker resets it
+        // assistive-load block; the locker resets it — once the valves are back at hold: while
+        // dT_min still keeps a move's valves open, dropping the flag would open the unthrottled
+        // return under the very load that made it assistive
         let external_load = s.extend_pressure_pa * cfg.cylinder.area_extend_m2
             - s.retract_pressure_pa * cfg.cylinder.area_retract_m2;
-        s.assistive = cfg.control.assistive_load_enabled
-            && !demand.locked
-            && assistive_load::is_assistive(external_load, demand.flow_m3_s);
-        let manifold = ManifoldCommand::for_direction(direction, s.assistive).as_array();
+        s.assistive = if !cfg.control.assistive_load_enabled {
+            false
+        } else if demand.locked {
+            s.assistive && direction != Direction::Hold
+        } else {
+            assistive_load::is_assistive(external_load, demand.flow_m3_s)
+        };
+        let mut manifold = ManifoldCommand::for_direction(direction, s.assistive).as_array();
+        // supply gate: a supply valve that is not open yet waits until the pump has raised the
+        // supply line to the chamber's pressure, so a loaded chamber never discharges
+        // backwards into the supply line when a move starts
+        if cfg.control.supply_pressure_gate {
+            for (valve, chamber) in [(SUPPLY_EXT, s.extend_pressure_pa), (SUPPLY_RET, s.retract_pressure_pa)] {
+                if manifold[valve] && !s.manifold_command[valve] && s.supply_pressure_pa < chamber {
+                    manifold[valve] = false;
+                }
+            }
+        }
         s.manifold_command
             .copy_from_slice(s.manifold_delay.step(t, &manifold));
         let units: Vec<bool> = (0..self.units.len())
