@@ -117,3 +117,35 @@ fn communication_step_does_not_change_the_trajectory() {
     );
     assert_eq!(one.state.energy, ten.state.energy);
 }
+
+/// Under an assistive load the return goes through the brake throttle until the valves are back
+/// at hold: a small step with 10 kN pushing the way of the motion never lets the rod run faster
+/// than the throttle allows (3.7e-11 m⁵/(N·s) at 4.2 MPa over 2.372e-3 m² ≈ 0.07 m/s); with the
+/// unthrottled return open it ran at 0.4 m/s.
+#[test]
+fn assistive_load_never_runs_away_through_the_normal_return() {
+    let cfg = config("elevon.toml");
+    let data = VsdehaData::load(&cfg, &resources()).unwrap();
+    let mut a = Vsdeha::new_loaded(cfg, &data, 0.05, 1.0e4);
+    let hold = RodInput {
+        position_reference_m: 0.05,
+        external_force_n: 1.0e4,
+        load_stiffness_n_m: 0.0,
+    };
+    a.advance(0.3, &hold);
+    let step = RodInput {
+        position_reference_m: 0.0495,
+        ..hold
+    };
+    let mut fastest: f64 = 0.0;
+    for _ in 0..300 {
+        a.advance(1e-3, &step);
+        fastest = fastest.max(a.state.velocity_m_s.abs());
+    }
+    assert!(fastest < 0.1, "rod ran at {fastest} m/s");
+    assert!(
+        (a.state.position_m - 0.0495).abs() < 5e-4,
+        "ends at {}",
+        a.state.position_m
+    );
+}

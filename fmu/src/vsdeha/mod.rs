@@ -255,7 +255,10 @@ impl Vsdeha {
         // supply line to the chamber's pressure, so a loaded chamber never discharges
         // backwards into the supply line when a move starts
         if cfg.control.supply_pressure_gate {
-            for (valve, chamber) in [(SUPPLY_EXT, s.extend_pressure_pa), (SUPPLY_RET, s.retract_pressure_pa)] {
+            for (valve, chamber) in [
+                (SUPPLY_EXT, s.extend_pressure_pa),
+                (SUPPLY_RET, s.retract_pressure_pa),
+            ] {
                 if manifold[valve] && !s.manifold_command[valve] && s.supply_pressure_pa < chamber {
                     manifold[valve] = false;
                 }
