@@ -327,53 +327,50 @@ get_fn!(fmi2GetInteger, fmi2Integer, i32, get_integer, |v: i32| v);
 get_fn!(fmi2GetBoolean, fmi2Boolean, bool, get_boolean, |v: bool| v
     as fmi2Boolean);
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    with(c, |i| {
-        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else {
-            return i.error("fmi2SetReal: NULL array".into()) as fmi2Status;
-        };
-        status(i.set_real(vrs, vals))
-    })
+macro_rules! set_fn {
+    ($name:ident, $t:ty, $method:ident, |$vals:ident| $conv:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $t,
+        ) -> fmi2Status {
+            with(c, |i| {
+                let (Some(vrs), Some($vals)) = (slice(vr, nvr), slice(value, nvr)) else {
+                    return i.error(format!("{}: NULL array", stringify!($name))) as fmi2Status;
+                };
+                status(i.$method(vrs, $conv))
+            })
+        }
+    };
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    with(c, |i| {
-        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else {
-            return i.error("fmi2SetInteger: NULL array".into()) as fmi2Status;
-        };
-        status(i.set_integer(vrs, vals))
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    with(c, |i| {
-        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(value, nvr)) else {
-            return i.error("fmi2SetBoolean: NULL array".into()) as fmi2Status;
-        };
-        let vals: Vec<bool> = vals.iter().map(|&v| v != 0).collect();
-        status(i.set_boolean(vrs, &vals))
-    })
-}
+// reals and integers pass straight through (no copy on the per-step path); booleans convert
+set_fn!(fmi2SetReal, fmi2Real, set_real, |vals| vals);
+set_fn!(fmi2SetInteger, fmi2Integer, set_integer, |vals| vals);
+set_fn!(fmi2SetBoolean, fmi2Boolean, set_boolean, |vals| &vals
+    .iter()
+    .map(|&v| v != 0)
+    .collect::<Vec<bool>>());
 
 /// This model has no String variables: any value reference is unknown.
+unsafe fn no_strings(
+    c: fmi2Component,
+    call: &str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+) -> fmi2Status {
+    with(c, |i| {
+        if nvr == 0 {
+            status(Status::Ok)
+        } else {
+            let first = slice(vr, nvr).and_then(|v| v.first().copied()).unwrap_or(0);
+            i.error(format!("{call}: unknown value reference {first}")) as fmi2Status
+        }
+    })
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
@@ -381,16 +378,7 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    with(c, |i| {
-        if nvr == 0 {
-            status(Status::Ok)
-        } else {
-            i.error(format!(
-                "fmi2GetString: unknown value reference {}",
-                slice(vr, nvr).and_then(|v| v.first().copied()).unwrap_or(0)
-            )) as fmi2Status
-        }
-    })
+    no_strings(c, "fmi2GetString", vr, nvr)
 }
 
 #[no_mangle]
@@ -400,16 +388,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     _value: *const fmi2String,
 ) -> fmi2Status {
-    with(c, |i| {
-        if nvr == 0 {
-            status(Status::Ok)
-        } else {
-            i.error(format!(
-                "fmi2SetString: unknown value reference {}",
-                slice(vr, nvr).and_then(|v| v.first().copied()).unwrap_or(0)
-            )) as fmi2Status
-        }
-    })
+    no_strings(c, "fmi2SetString", vr, nvr)
 }
 
 #[no_mangle]

@@ -215,34 +215,34 @@ impl<M: FmuModel> Instance<M> {
         Ok(())
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        if let Err(s) = self.check_get("fmi2GetReal", vrs, VarType::Real) {
+    /// Checks a get call, then reads each value with `read`.
+    fn get_values<T>(
+        &mut self,
+        call: &str,
+        t: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        read: fn(&mut M, u32) -> T,
+    ) -> Status {
+        if let Err(s) = self.check_get(call, vrs, t) {
             return s;
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = self.model.get_real(*vr);
+            *o = read(&mut self.model, *vr);
         }
         Status::Ok
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.get_values("fmi2GetReal", VarType::Real, vrs, out, M::get_real)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        if let Err(s) = self.check_get("fmi2GetInteger", vrs, VarType::Integer) {
-            return s;
-        }
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = self.model.get_integer(*vr);
-        }
-        Status::Ok
+        self.get_values("fmi2GetInteger", VarType::Integer, vrs, out, M::get_integer)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
-        if let Err(s) = self.check_get("fmi2GetBoolean", vrs, VarType::Boolean) {
-            return s;
-        }
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = self.model.get_boolean(*vr);
-        }
-        Status::Ok
+        self.get_values("fmi2GetBoolean", VarType::Boolean, vrs, out, M::get_boolean)
     }
 
     fn check_set(&mut self, call: &str, vrs: &[u32], t: VarType) -> Result<(), Status> {
@@ -274,45 +274,57 @@ impl<M: FmuModel> Instance<M> {
         Ok(())
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        if let Err(s) = self.check_set("fmi2SetReal", vrs, VarType::Real) {
+    /// Checks a set call, then writes each value with `write`; a value the model refuses is an
+    /// error.
+    fn set_values<T: Copy>(
+        &mut self,
+        call: &str,
+        t: VarType,
+        vrs: &[u32],
+        values: &[T],
+        write: fn(&mut M, u32, T) -> Result<(), String>,
+    ) -> Status {
+        if let Err(s) = self.check_set(call, vrs, t) {
             return s;
         }
+        for (vr, v) in vrs.iter().zip(values) {
+            if let Err(e) = write(&mut self.model, *vr, *v) {
+                return self.error(format!("{call}: {e}"));
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
         if let Some((vr, v)) = vrs.iter().zip(values).find(|(_, v)| !v.is_finite()) {
+            if self.check_set("fmi2SetReal", vrs, VarType::Real).is_err() {
+                return Status::Error;
+            }
             return self.error(format!(
                 "fmi2SetReal: value reference {vr} set to {v}: values must be finite"
             ));
         }
-        for (vr, v) in vrs.iter().zip(values) {
-            if let Err(e) = self.model.set_real(*vr, *v) {
-                return self.error(format!("fmi2SetReal: {e}"));
-            }
-        }
-        Status::Ok
+        self.set_values("fmi2SetReal", VarType::Real, vrs, values, M::set_real)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        if let Err(s) = self.check_set("fmi2SetInteger", vrs, VarType::Integer) {
-            return s;
-        }
-        for (vr, v) in vrs.iter().zip(values) {
-            if let Err(e) = self.model.set_integer(*vr, *v) {
-                return self.error(format!("fmi2SetInteger: {e}"));
-            }
-        }
-        Status::Ok
+        self.set_values(
+            "fmi2SetInteger",
+            VarType::Integer,
+            vrs,
+            values,
+            M::set_integer,
+        )
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
-        if let Err(s) = self.check_set("fmi2SetBoolean", vrs, VarType::Boolean) {
-            return s;
-        }
-        for (vr, v) in vrs.iter().zip(values) {
-            if let Err(e) = self.model.set_boolean(*vr, *v) {
-                return self.error(format!("fmi2SetBoolean: {e}"));
-            }
-        }
-        Status::Ok
+        self.set_values(
+            "fmi2SetBoolean",
+            VarType::Boolean,
+            vrs,
+            values,
+            M::set_boolean,
+        )
     }
 
     /// fmi2DoStep. A communication point that does not continue the last step is an error.

@@ -266,10 +266,10 @@ impl Vsdeha {
         }
         s.manifold_command
             .copy_from_slice(s.manifold_delay.step(t, &manifold));
-        let units: Vec<bool> = (0..self.units.len())
-            .map(|k| combination as usize & (1 << k) != 0)
-            .collect();
-        let delayed = s.pump_delay.step(t, &units);
+        // at most five units (config validation): a stack array, no allocation per sample
+        let n_units = self.units.len();
+        let units: [bool; 5] = std::array::from_fn(|k| combination as usize & (1 << k) != 0);
+        let delayed = s.pump_delay.step(t, &units[..n_units]);
         s.active_units = delayed
             .iter()
             .enumerate()
