@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vsdeha" guid="{6f1c2a4e-3b7d-4e59-a2c8-1d5e9b7a0c31}" description="Variable Speed Digital Electro-Hydraulic Actuator (doctoral thesis, UFSC with Linköping University and Saab): digital pump of gear units on one variable-speed induction motor, on/off seat valves, cylinder; surface deflection command and hinge moment in" generationTool="vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vsdeha" guid="{6f1c2a4e-3b7d-4e59-a2c8-1d5e9b7a0c32}" description="Variable Speed Digital Electro-Hydraulic Actuator (doctoral thesis, UFSC with Linköping University and Saab): digital pump of gear units on one variable-speed induction motor, on/off seat valves, cylinder; surface deflection command and hinge moment in" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vsdeha" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -59,18 +59,18 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="instance life cycle"/>
-    <Category name="logStatusWarning" description="warnings"/>
+    <Category name="logStatusWarning" description="warnings (values clamped into their range)"/>
     <Category name="logStatusDiscard" description="steps the model could not complete"/>
     <Category name="logStatusError" description="refused calls and bad values"/>
     <Category name="logCalls" description="every call into the FMU"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="3.0" stepSize="0.001"/>
   <ModelVariables>
-    <!-- index 1 --><ScalarVariable name="deflection_command" valueReference="0" causality="input" variability="continuous" description="surface deflection command, trailing edge down positive">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <!-- index 1 --><ScalarVariable name="deflection_command" valueReference="0" causality="input" variability="continuous" description="surface deflection command, trailing edge down positive; outside [deflection_min, deflection_max] it is clamped (warning)">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
-    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection">
-      <Real unit="N.m" start="0.0"/>
+    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
+      <Real unit="N.m" min="-35580.0" max="35580.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 --><ScalarVariable name="deflection" valueReference="10" causality="output" variability="continuous" description="surface deflection">
       <Real unit="rad" displayUnit="deg"/>
@@ -84,106 +84,115 @@
     <!-- index 6 --><ScalarVariable name="rod_velocity" valueReference="13" causality="output" variability="continuous" description="rod velocity, extending positive">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 7 --><ScalarVariable name="pressure_extend" valueReference="14" causality="output" variability="continuous" description="pressure of the chamber side that extends the rod">
-      <Real unit="Pa" displayUnit="bar"/>
-    </ScalarVariable>
-    <!-- index 8 --><ScalarVariable name="pressure_retract" valueReference="15" causality="output" variability="continuous" description="pressure of the chamber side that retracts the rod">
-      <Real unit="Pa" displayUnit="bar"/>
-    </ScalarVariable>
-    <!-- index 9 --><ScalarVariable name="pressure_supply" valueReference="16" causality="output" variability="continuous" description="supply line pressure after the unit check valves">
-      <Real unit="Pa" displayUnit="bar"/>
-    </ScalarVariable>
-    <!-- index 10 --><ScalarVariable name="pump_speed" valueReference="17" causality="output" variability="continuous" description="shaft speed of the motor and pump units">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <!-- index 11 --><ScalarVariable name="pump_speed_command" valueReference="18" causality="output" variability="continuous" description="speed command from the speed map">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <!-- index 12 --><ScalarVariable name="pump_torque" valueReference="19" causality="output" variability="continuous" description="shaft torque of the pump units">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 13 --><ScalarVariable name="flow_demand" valueReference="20" causality="output" variability="continuous" description="flow demand of the position controller, extending positive">
-      <Real unit="m3/s" displayUnit="L/min"/>
-    </ScalarVariable>
-    <!-- index 14 --><ScalarVariable name="electrical_power" valueReference="21" causality="output" variability="continuous" description="grid-side electrical power of inverter and motor">
+    <!-- index 7 --><ScalarVariable name="electrical_power" valueReference="21" causality="output" variability="continuous" description="electrical input power at the actuator's power source (or its stated electrical equivalent)">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 15 --><ScalarVariable name="energy_electrical" valueReference="22" causality="output" variability="continuous" description="cumulative electrical input (thesis eq. 7.1)">
+    <!-- index 8 --><ScalarVariable name="energy_electrical" valueReference="22" causality="output" variability="continuous" description="cumulative electrical input (or its stated electrical equivalent)">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 16 --><ScalarVariable name="energy_shaft" valueReference="23" causality="output" variability="continuous" description="cumulative shaft energy (eq. 7.2)">
+    <!-- index 9 --><ScalarVariable name="energy_hydraulic_input" valueReference="28" causality="output" variability="continuous" description="cumulative hydraulic energy delivered into the actuator's own circuit (pump output, or drawn from the supply lines)">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 17 --><ScalarVariable name="energy_dhp_hydraulic" valueReference="24" causality="output" variability="continuous" description="cumulative hydraulic output of the pump units (eq. 7.3)">
+    <!-- index 10 --><ScalarVariable name="energy_mechanical_output" valueReference="29" causality="output" variability="continuous" description="cumulative work done on the load">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 18 --><ScalarVariable name="energy_cylinder_hydraulic" valueReference="25" causality="output" variability="continuous" description="cumulative hydraulic input of the cylinder (eq. 7.4)">
+    <!-- index 11 --><ScalarVariable name="energy_balance_residual" valueReference="27" causality="output" variability="continuous" description="input less outputs, losses and stored energy: the numerics' error">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 19 --><ScalarVariable name="energy_cylinder_mechanical" valueReference="26" causality="output" variability="continuous" description="cumulative work done on the load (eq. 7.5)">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <!-- index 20 --><ScalarVariable name="energy_balance_residual" valueReference="27" causality="output" variability="continuous" description="electrical input less output, losses and stored energy: the numerics' error">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <!-- index 21 --><ScalarVariable name="active_units" valueReference="100" causality="output" variability="discrete" description="pump units switched to the supply, bit mask (bit 0 = first unit)">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 22 --><ScalarVariable name="valve_supply_extend" valueReference="200" causality="output" variability="discrete" description="supply to extend side valve commanded open">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 23 --><ScalarVariable name="valve_supply_retract" valueReference="201" causality="output" variability="discrete" description="supply to retract side valve commanded open">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 24 --><ScalarVariable name="valve_return_extend" valueReference="202" causality="output" variability="discrete" description="extend side to return valve commanded open">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 25 --><ScalarVariable name="valve_return_retract" valueReference="203" causality="output" variability="discrete" description="retract side to return valve commanded open">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 26 --><ScalarVariable name="valve_brake_extend" valueReference="204" causality="output" variability="discrete" description="extend side brake (throttled) return valve commanded open">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 27 --><ScalarVariable name="valve_brake_retract" valueReference="205" causality="output" variability="discrete" description="retract side brake (throttled) return valve commanded open">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 28 --><ScalarVariable name="assistive_load" valueReference="206" causality="output" variability="discrete" description="assistive-load block output (thesis 5.5.4)">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 29 --><ScalarVariable name="locker" valueReference="207" causality="output" variability="discrete" description="locker engaged: position error within its tolerance (thesis 5.5.6)">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 30 --><ScalarVariable name="lever_arm" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="rod travel per radian of surface deflection">
+    <!-- index 12 --><ScalarVariable name="lever_arm" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="rod travel per radian of surface deflection">
       <Real unit="m/rad" min="0.001" max="1.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 31 --><ScalarVariable name="neutral_rod_position" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="rod position at zero deflection">
+    <!-- index 13 --><ScalarVariable name="neutral_rod_position" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="rod position at zero deflection">
       <Real unit="m" min="0.0" max="1.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 32 --><ScalarVariable name="deflection_min" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="lower surface limit">
-      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    <!-- index 14 --><ScalarVariable name="deflection_min" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="lower surface limit">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="-0.5235987755982988"/>
     </ScalarVariable>
-    <!-- index 33 --><ScalarVariable name="deflection_max" valueReference="303" causality="parameter" variability="fixed" initial="exact" description="upper surface limit">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
+    <!-- index 15 --><ScalarVariable name="deflection_max" valueReference="303" causality="parameter" variability="fixed" initial="exact" description="upper surface limit">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.5235987755982988"/>
     </ScalarVariable>
-    <!-- index 34 --><ScalarVariable name="kp" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="proportional gain of the position controller; 6 makes the surface loop ~12 rad/s (the bench of thesis 7.1 uses 1)">
+    <!-- index 16 --><ScalarVariable name="pressure_extend" valueReference="14" causality="output" variability="continuous" description="pressure of the chamber side that extends the rod">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 17 --><ScalarVariable name="pressure_retract" valueReference="15" causality="output" variability="continuous" description="pressure of the chamber side that retracts the rod">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 18 --><ScalarVariable name="pressure_supply" valueReference="16" causality="output" variability="continuous" description="supply line pressure after the unit check valves">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 19 --><ScalarVariable name="pump_speed" valueReference="17" causality="output" variability="continuous" description="shaft speed of the motor and pump units">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 20 --><ScalarVariable name="pump_speed_command" valueReference="18" causality="output" variability="continuous" description="speed command from the speed map">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 21 --><ScalarVariable name="pump_torque" valueReference="19" causality="output" variability="continuous" description="shaft torque of the pump units">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 22 --><ScalarVariable name="flow_demand" valueReference="20" causality="output" variability="continuous" description="flow demand of the position controller, extending positive">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 23 --><ScalarVariable name="energy_shaft" valueReference="23" causality="output" variability="continuous" description="cumulative shaft energy (eq. 7.2)">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 24 --><ScalarVariable name="energy_dhp_hydraulic" valueReference="24" causality="output" variability="continuous" description="cumulative hydraulic output of the pump units (eq. 7.3)">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 25 --><ScalarVariable name="energy_cylinder_hydraulic" valueReference="25" causality="output" variability="continuous" description="cumulative hydraulic input of the cylinder (eq. 7.4)">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 26 --><ScalarVariable name="energy_cylinder_mechanical" valueReference="26" causality="output" variability="continuous" description="cumulative work done on the load (eq. 7.5)">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 27 --><ScalarVariable name="active_units" valueReference="100" causality="output" variability="discrete" description="pump units switched to the supply, bit mask (bit 0 = first unit)">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 28 --><ScalarVariable name="valve_supply_extend" valueReference="200" causality="output" variability="discrete" description="supply to extend side valve commanded open">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 29 --><ScalarVariable name="valve_supply_retract" valueReference="201" causality="output" variability="discrete" description="supply to retract side valve commanded open">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 30 --><ScalarVariable name="valve_return_extend" valueReference="202" causality="output" variability="discrete" description="extend side to return valve commanded open">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 31 --><ScalarVariable name="valve_return_retract" valueReference="203" causality="output" variability="discrete" description="retract side to return valve commanded open">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 32 --><ScalarVariable name="valve_brake_extend" valueReference="204" causality="output" variability="discrete" description="extend side brake (throttled) return valve commanded open">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 33 --><ScalarVariable name="valve_brake_retract" valueReference="205" causality="output" variability="discrete" description="retract side brake (throttled) return valve commanded open">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 34 --><ScalarVariable name="assistive_load" valueReference="206" causality="output" variability="discrete" description="assistive-load block output (thesis 5.5.4)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 35 --><ScalarVariable name="newton_retries" valueReference="101" causality="output" variability="discrete" description="hydraulic steps whose Newton solve did not converge at first and were retried in halves">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 36 --><ScalarVariable name="locker" valueReference="207" causality="output" variability="discrete" description="locker engaged: position error within its tolerance (thesis 5.5.6)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 37 --><ScalarVariable name="kp" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="proportional gain of the position controller (the bench of thesis 7.1 uses 1)">
       <Real min="0.0" max="100.0" start="6.0"/>
     </ScalarVariable>
-    <!-- index 35 --><ScalarVariable name="ki" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="integral gain of the position controller (thesis 7.1: 0)">
+    <!-- index 38 --><ScalarVariable name="ki" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="integral gain of the position controller (thesis 7.1: 0)">
       <Real unit="1/s" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 36 --><ScalarVariable name="flow_gain" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="position error to flow demand (thesis 7.1: 4.66e-3)">
+    <!-- index 39 --><ScalarVariable name="flow_gain" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="position error to flow demand (thesis 7.1: 4.66e-3)">
       <Real unit="m2/s" min="1e-6" max="1.0" start="0.00466"/>
     </ScalarVariable>
-    <!-- index 37 --><ScalarVariable name="load_mass" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="mass moved by the rod, surface inertia included">
+    <!-- index 40 --><ScalarVariable name="load_mass" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="mass moved by the rod, surface inertia included">
       <Real unit="kg" min="0.1" max="10000.0" start="27.0"/>
     </ScalarVariable>
-    <!-- index 38 --><ScalarVariable name="internal_step" valueReference="308" causality="parameter" variability="fixed" initial="exact" description="internal step of the hydraulic solve">
+    <!-- index 41 --><ScalarVariable name="internal_step" valueReference="308" causality="parameter" variability="fixed" initial="exact" description="internal step of the hydraulic solve">
       <Real unit="s" min="1e-5" max="0.001" start="0.0005"/>
     </ScalarVariable>
-    <!-- index 39 --><ScalarVariable name="pump_configuration" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="0: bench units 2.5/4/6 cm3/rev (thesis 6.1); 1: units 3/6 cm3/rev (thesis 7.3)">
+    <!-- index 42 --><ScalarVariable name="pump_configuration" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="0: bench units 2.5/4/6 cm3/rev (thesis 6.1); 1: units 3/6 cm3/rev (thesis 7.3)">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- index 40 --><ScalarVariable name="motor_model" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="0: 2nd-order speed response with Annex B loss tables; 1: Krause dq machine with IFOC, coupled">
+    <!-- index 43 --><ScalarVariable name="motor_model" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="0: 2nd-order speed response with Annex B loss tables; 1: Krause dq machine with IFOC, coupled">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -198,10 +207,6 @@
       <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
       <Unknown index="18"/>
@@ -216,6 +221,13 @@
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -227,10 +239,6 @@
       <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
       <Unknown index="18"/>
@@ -245,6 +253,13 @@
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SurfaceKinematics {
     /// rod travel per radian of deflection, m/rad
     pub lever_arm_m: f64,
@@ -28,4 +29,45 @@ impl SurfaceKinematics {
     pub fn rod_force(&self, hinge_moment_nm: f64) -> f64 {
         hinge_moment_nm / self.lever_arm_m
     }
+}
+
+/// Inputs held over a step, at the rod.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RodInput {
+    /// rod position reference from the stroke's retracted end, m
+    pub position_reference_m: f64,
+    /// external force on the rod, positive resisting extension, N
+    pub external_force_n: f64,
+    /// load stiffness adding k·x to that force (spring load of §7.3), N/m
+    pub load_stiffness_n_m: f64,
+}
+
+/// The cumulative energies every architecture reports alike (J, since the start).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ActuatorEnergies {
+    /// electrical input at the actuator's own power source (or its stated electrical
+    /// equivalent for actuators fed by central hydraulics)
+    pub electrical_j: f64,
+    /// hydraulic energy delivered into the actuator's own circuit: pump output for the
+    /// motor-driven actuators, what is drawn from the supply lines for valve-controlled ones
+    pub hydraulic_input_j: f64,
+    /// work done on the load
+    pub mechanical_output_j: f64,
+    /// input less outputs, losses and stored energy: the numerics' error
+    pub balance_residual_j: f64,
+}
+
+/// A linear actuator as the surface sees it, whatever its architecture: it follows a rod
+/// position reference against a rod force and books its energies. Physics only (no FMI).
+pub trait SurfaceActuator: Send {
+    /// Advances by `dt` (any length > 0). An error means the step could not be completed
+    /// (a solve that did not converge): the caller discards it.
+    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String>;
+    fn time_s(&self) -> f64;
+    /// Sets the clock (the start time of an FMU).
+    fn set_time_s(&mut self, t: f64);
+    fn rod_position_m(&self) -> f64;
+    fn rod_velocity_m_s(&self) -> f64;
+    fn electrical_power_w(&self) -> f64;
+    fn energies(&self) -> ActuatorEnergies;
 }

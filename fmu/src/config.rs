@@ -95,6 +95,9 @@ pub struct VsdehaConfig {
     pub manifold: ManifoldConfig,
     pub control: ControlConfig,
     pub motor: MotorConfig,
+    /// how the actuator sits on a control surface (the FMU's configuration has it)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub surface: Option<crate::actuator::SurfaceKinematics>,
 }
 
 /// Unit curves file: `[units.<name>]` tables of [`UnitCurve`] coefficients.

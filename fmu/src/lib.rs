@@ -14,6 +14,7 @@ pub mod config;
 pub mod control;
 pub mod energy;
 pub mod error;
+pub mod ideal;
 pub mod fmi;
 pub mod hydraulics;
 pub mod motor;

@@ -1,6 +1,7 @@
-//! Elevon actuators that are FMI 2.0 co-simulation FMUs (any FMU with vsdeha.fmu's interface:
-//! inputs `deflection_command` [rad] and `hinge_moment` [N·m], output `deflection` [rad]),
-//! loaded with the `fmi` crate, one instance per elevon.
+//! Elevon actuators that are FMI 2.0 co-simulation FMUs with the surface-actuator interface
+//! (README: inputs `deflection_command` [rad] and `hinge_moment` [N·m], outputs `deflection`
+//! [rad], `electrical_power`, `energy_electrical`, `energy_hydraulic_input` …), loaded with the
+//! `fmi` crate, one instance per elevon. Variables are found by name.
 
 use aircraft::flight::{ActuatorEnergy, ElevonActuators};
 use fmi::fmi2::import::Fmi2Import;
@@ -49,16 +50,35 @@ impl FmuElevons {
                 .find(|v| v.name == name)
                 .map(|v| v.value_reference)
         };
-        let need = |name: &str| {
-            find(name).ok_or_else(|| format!("{}: the FMU has no variable '{name}' (an actuator FMU needs deflection_command, hinge_moment, deflection)", fmu.display()))
-        };
+        // every variable the harness reads; a missing one is named, all at once
+        let required = [
+            "deflection_command",
+            "hinge_moment",
+            "deflection",
+            "electrical_power",
+            "energy_electrical",
+            "energy_hydraulic_input",
+        ];
+        let missing: Vec<&str> = required
+            .iter()
+            .copied()
+            .filter(|n| find(n).is_none())
+            .collect();
+        if !missing.is_empty() {
+            return Err(format!(
+                "{}: the FMU lacks {} of the surface-actuator interface (README, \"The surface-actuator interface\")",
+                fmu.display(),
+                missing.join(", ")
+            ));
+        }
+        let need = |name: &str| find(name).unwrap_or_default();
         let refs = Refs {
-            command: need("deflection_command")?,
-            hinge: need("hinge_moment")?,
-            deflection: need("deflection")?,
-            power: find("electrical_power"),
-            energy_electrical: find("energy_electrical"),
-            energy_hydraulic: find("energy_dhp_hydraulic").or_else(|| find("energy_hydraulic")),
+            command: need("deflection_command"),
+            hinge: need("hinge_moment"),
+            deflection: need("deflection"),
+            power: Some(need("electrical_power")),
+            energy_electrical: Some(need("energy_electrical")),
+            energy_hydraulic: Some(need("energy_hydraulic_input")),
         };
         let mut instances = Vec::new();
         for name in ["LOE", "LIE", "RIE", "ROE"] {

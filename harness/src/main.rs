@@ -26,14 +26,21 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Reconstruct the pump-unit curves from Tables 6.3–6.6 and regenerate the maps
     Pumps(pumps::PumpsArgs),
-    /// Package the VSDEHA as an FMI 2.0 co-simulation FMU (DIR/vsdeha.fmu)
+    /// Package every actuator FMU (DIR/vsdeha.fmu, DIR/ideal.fmu, …)
     Package(package::PackageArgs),
-    /// Print the FMU's modelDescription.xml (the repository root keeps a copy)
-    ModelDescription,
+    /// Print an FMU's modelDescription.xml (the repository root keeps the VSDEHA's)
+    ModelDescription(ModelDescriptionArgs),
     /// Fly the ADMIRE-like roll-turn with each elevon actuator and compare them
     RollTurn(roll_turn::RollTurnArgs),
     /// Measure the speed figures (bench with the dq motor, FMI overhead, aircraft)
     Timing(timing::TimingArgs),
+}
+
+#[derive(clap::Args)]
+struct ModelDescriptionArgs {
+    /// which FMU (its model identifier)
+    #[arg(long, default_value = "vsdeha")]
+    model: String,
 }
 
 fn main() -> ExitCode {
@@ -45,15 +52,9 @@ fn main() -> ExitCode {
         Command::Package(a) => package::run(&resources, a),
         Command::RollTurn(a) => roll_turn::run(&resources, a).map(|_| ()),
         Command::Timing(a) => timing::run(&resources, a),
-        Command::ModelDescription => {
-            print!(
-                "{}",
-                vsdeha::fmi::model_description::model_description::<
-                    vsdeha::fmi::vsdeha_model::VsdehaFmu,
-                >()
-            );
-            Ok(())
-        }
+        Command::ModelDescription(a) => package::kind(&a.model)
+            .and_then(|k| package::model_from(k, &resources))
+            .map(|m| print!("{}", vsdeha::fmi::model_description::model_description(m.as_ref()))),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,12 +1,12 @@
-//! `vsdeha package`: builds `vsdeha.fmu` from the release cdylib, the model description, the
-//! resources the FMU reads, and a short HTML page of its variables.
+//! `vsdeha package`: builds every actuator FMU of the family (`vsdeha.fmu`, `ideal.fmu`, …)
+//! from the one release cdylib, each with its model description, the resources it reads, and a
+//! short HTML page of its variables.
 
 use clap::Args;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use vsdeha::fmi::model::FmuModel;
+use vsdeha::fmi::model::{FmuModel, ModelKind};
 use vsdeha::fmi::model_description::model_description;
-use vsdeha::fmi::vsdeha_model::VsdehaFmu;
 
 #[derive(Args)]
 pub struct PackageArgs {
@@ -17,25 +17,6 @@ pub struct PackageArgs {
     #[arg(long)]
     pub library: Option<PathBuf>,
 }
-
-/// Resource files the VSDEHA FMU reads, relative to resources/.
-const FMU_RESOURCES: &[&str] = &[
-    "vsdeha/elevon.toml",
-    "pumps/units.toml",
-    "maps/bench/selection.csv",
-    "maps/bench/speed_rpm.csv",
-    "maps/bench/efficiency.csv",
-    "maps/bench/torque_nm.csv",
-    "maps/bench/spec.json",
-    "maps/pair_3_6/selection.csv",
-    "maps/pair_3_6/speed_rpm.csv",
-    "maps/pair_3_6/efficiency.csv",
-    "maps/pair_3_6/torque_nm.csv",
-    "maps/pair_3_6/spec.json",
-    "motor/induction_motor.toml",
-    "motor/annex_b_inverter_loss_vector.csv",
-    "motor/annex_b_total_loss_vector.csv",
-];
 
 /// The cdylib next to the running executable (target/<profile>/libvsdeha.so), built first.
 ///
@@ -115,10 +96,10 @@ fn platform_dir() -> &'static str {
     }
 }
 
-pub fn documentation_html() -> String {
-    let info = VsdehaFmu::info();
+pub fn documentation_html(model: &dyn FmuModel) -> String {
+    let info = model.info();
     let mut rows = String::new();
-    for v in VsdehaFmu::variables() {
+    for v in model.variables() {
         let (causality, t) = (v.causality.as_str(), v.var_type.as_str());
         let start = v.start.map(|s| format!("{s}")).unwrap_or_default();
         rows.push_str(&format!(
@@ -139,15 +120,37 @@ pub fn documentation_html() -> String {
     )
 }
 
-/// Writes `out/vsdeha.fmu`; returns its path.
-pub fn package(resources: &Path, out: &Path, library: Option<&Path>) -> Result<PathBuf, String> {
-    let lib = match library {
-        Some(l) => l.to_owned(),
-        None => default_library()?,
-    };
-    let lib_bytes = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+/// An instance of the model made from the repository's resources (for its model description,
+/// whose start values come from the model's configuration file there).
+pub fn model_from(kind: &ModelKind, resources: &Path) -> Result<Box<dyn FmuModel>, String> {
+    (kind.instantiate)(resources)
+        .map_err(|e| format!("{}: {e}", kind.info.model_identifier))
+}
+
+/// The actuator kind of this identifier, or an error listing them.
+pub fn kind(identifier: &str) -> Result<&'static ModelKind, String> {
+    vsdeha::fmi::model_by_identifier(identifier).ok_or_else(|| {
+        format!(
+            "no FMU named '{identifier}' (this project packages {})",
+            identifiers().join(", ")
+        )
+    })
+}
+
+/// Every FMU identifier the project packages.
+pub fn identifiers() -> Vec<&'static str> {
+    vsdeha::fmi::MODELS
+        .iter()
+        .map(|m| m.info.model_identifier)
+        .collect()
+}
+
+/// Writes `out/<identifier>.fmu` for the model `kind` with the library `lib`; returns its path.
+fn write_fmu(kind: &ModelKind, resources: &Path, out: &Path, lib_bytes: &[u8]) -> Result<PathBuf, String> {
+    let id = kind.info.model_identifier;
+    let model = model_from(kind, resources)?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let path = out.join("vsdeha.fmu");
+    let path = out.join(format!("{id}.fmu"));
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
@@ -156,20 +159,20 @@ pub fn package(resources: &Path, out: &Path, library: Option<&Path>) -> Result<P
         zip.start_file(name, opts).map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())
     };
-    add(
-        "modelDescription.xml",
-        model_description::<VsdehaFmu>().as_bytes(),
-    )?;
+    add("modelDescription.xml", model_description(model.as_ref()).as_bytes())?;
     add(
         &format!(
-            "binaries/{}/vsdeha{}",
+            "binaries/{}/{id}{}",
             platform_dir(),
             std::env::consts::DLL_SUFFIX
         ),
-        &lib_bytes,
+        lib_bytes,
     )?;
-    add("documentation/index.html", documentation_html().as_bytes())?;
-    for rel in FMU_RESOURCES {
+    add(
+        "documentation/index.html",
+        documentation_html(model.as_ref()).as_bytes(),
+    )?;
+    for rel in kind.resources {
         let src = resources.join(rel);
         let bytes = std::fs::read(&src).map_err(|e| format!("{}: {e}", src.display()))?;
         add(&format!("resources/{rel}"), &bytes)?;
@@ -178,8 +181,41 @@ pub fn package(resources: &Path, out: &Path, library: Option<&Path>) -> Result<P
     Ok(path)
 }
 
+fn library_bytes(library: Option<&Path>) -> Result<Vec<u8>, String> {
+    let lib = match library {
+        Some(l) => l.to_owned(),
+        None => default_library()?,
+    };
+    std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))
+}
+
+/// Writes `out/<identifier>.fmu` for the named model; returns its path.
+pub fn package(
+    identifier: &str,
+    resources: &Path,
+    out: &Path,
+    library: Option<&Path>,
+) -> Result<PathBuf, String> {
+    let kind = kind(identifier)?;
+    write_fmu(kind, resources, out, &library_bytes(library)?)
+}
+
+/// Writes every FMU of the family into `out`; returns their paths.
+pub fn package_all(
+    resources: &Path,
+    out: &Path,
+    library: Option<&Path>,
+) -> Result<Vec<PathBuf>, String> {
+    let lib = library_bytes(library)?;
+    vsdeha::fmi::MODELS
+        .iter()
+        .map(|k| write_fmu(k, resources, out, &lib))
+        .collect()
+}
+
 pub fn run(resources: &Path, a: PackageArgs) -> Result<(), String> {
-    let path = package(resources, &a.out, a.library.as_deref())?;
-    println!("wrote {}", path.display());
+    for path in package_all(resources, &a.out, a.library.as_deref())? {
+        println!("wrote {}", path.display());
+    }
     Ok(())
 }

@@ -4,7 +4,7 @@
 
 use crate::fmu_elevons::FmuElevons;
 use crate::plots::{line_chart, Series};
-use aircraft::flight::{ElevonActuators, Flight, IdealElevons, Sample};
+use aircraft::flight::{Flight, Sample};
 use aircraft::scenario::RollTurn;
 use aircraft::{AircraftData, Surface};
 use clap::Args;
@@ -19,9 +19,10 @@ pub struct RollTurnArgs {
     /// scenario file
     #[arg(long, default_value = "resources/scenarios/roll-turn.toml")]
     pub scenario: PathBuf,
-    /// `ideal`, the name of an FMU this project packages (`vsdeha`), or the path of an FMI 2.0
-    /// co-simulation actuator FMU; repeat for several. Default: every actuator the project has.
-    #[arg(long = "actuator")]
+    /// the name of an FMU this project packages (`ideal`, `vsdeha`, …) or the path of an FMI 2.0
+    /// co-simulation actuator FMU with the surface-actuator interface; several after one flag,
+    /// or the flag repeated. Default: every actuator the project packages.
+    #[arg(long = "actuator", num_args = 1..)]
     pub actuators: Vec<String>,
     /// output directory
     #[arg(long, default_value = "out/roll-turn")]
@@ -31,32 +32,24 @@ pub struct RollTurnArgs {
     pub step_ms: Option<f64>,
 }
 
-/// Actuators this project packages, by name.
-pub const PACKAGED: [&str; 1] = ["vsdeha"];
-
+/// An actuator FMU to fly, with the name its results are filed under.
 #[derive(Debug, Clone)]
-pub enum ActuatorSpec {
-    Ideal,
-    Fmu { name: String, path: PathBuf },
+pub struct ActuatorSpec {
+    pub name: String,
+    pub path: PathBuf,
 }
 
 impl ActuatorSpec {
     pub fn name(&self) -> &str {
-        match self {
-            ActuatorSpec::Ideal => "ideal",
-            ActuatorSpec::Fmu { name, .. } => name,
-        }
+        &self.name
     }
 }
 
-/// Resolves `ideal`, a packaged name (packaging it on demand into `fmu_dir`), or a path.
+/// Resolves a packaged name (packaging it on demand into `fmu_dir`) or a path.
 pub fn resolve(spec: &str, resources: &Path, fmu_dir: &Path) -> Result<ActuatorSpec, String> {
-    if spec == "ideal" {
-        return Ok(ActuatorSpec::Ideal);
-    }
-    if PACKAGED.contains(&spec) {
-        let path = crate::package::package(resources, fmu_dir, None)?;
-        return Ok(ActuatorSpec::Fmu {
+    if vsdeha::fmi::model_by_identifier(spec).is_some() {
+        let path = crate::package::package(spec, resources, fmu_dir, None)?;
+        return Ok(ActuatorSpec {
             name: spec.to_string(),
             path,
         });
@@ -68,11 +61,11 @@ pub fn resolve(spec: &str, resources: &Path, fmu_dir: &Path) -> Result<ActuatorS
             .and_then(|s| s.to_str())
             .unwrap_or(spec)
             .to_string();
-        return Ok(ActuatorSpec::Fmu { name, path: p });
+        return Ok(ActuatorSpec { name, path: p });
     }
     Err(format!(
-        "actuator '{spec}' is neither 'ideal', a packaged FMU ({}), nor an FMU file",
-        PACKAGED.join(", ")
+        "actuator '{spec}' is neither an FMU this project packages ({}) nor an FMU file",
+        crate::package::identifiers().join(", ")
     ))
 }
 
@@ -144,17 +137,9 @@ fn run_one(
         let h = flight.aircraft.hinge_moments(&flight.trim.surfaces);
         Surface::ELEVONS.map(|s| h.get(s))
     };
-    let mut fmu: Option<FmuElevons> = None;
-    let mut ideal = IdealElevons::new(data, dt, &flight.trim);
-    if let ActuatorSpec::Fmu { path, .. } = spec {
-        fmu = Some(FmuElevons::new(path, trim_cmd, trim_hinge, dt, 1.0)?);
-    }
+    let mut elevons = FmuElevons::new(&spec.path, trim_cmd, trim_hinge, dt, 1.0)?;
     let mut rows: Vec<Sample> = Vec::new();
-    let elevons: &mut dyn ElevonActuators = match fmu.as_mut() {
-        Some(f) => f,
-        None => &mut ideal,
-    };
-    flight.run(elevons, |s| {
+    flight.run(&mut elevons, |s| {
         rows.push(*s);
         bar.set_position((s.t / dt) as u64);
     })?;
@@ -435,8 +420,9 @@ pub fn run(resources: &Path, a: RollTurnArgs) -> Result<Vec<RunSummary>, String>
     }
     let data = AircraftData::load(&resources.join(&scenario.aircraft))?;
     let names: Vec<String> = if a.actuators.is_empty() {
-        std::iter::once("ideal".to_string())
-            .chain(PACKAGED.iter().map(|s| s.to_string()))
+        crate::package::identifiers()
+            .into_iter()
+            .map(String::from)
             .collect()
     } else {
         a.actuators.clone()

@@ -58,6 +58,7 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
 
     // 2. the FMU through the fmi crate against the same model in process (issue: ≤ 5 % cost)
     let fmu = crate::package::package(
+        "vsdeha",
         resources,
         &std::env::temp_dir().join(format!("vsdeha-timing-{}", std::process::id())),
         None,
@@ -66,7 +67,7 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
     let (duration, h) = (20.0, 1e-3);
     let n = (duration / h) as usize;
     let in_process = best(a.repeat, || {
-        let mut m = VsdehaFmu::instantiate(resources)?;
+        let mut m = VsdehaFmu::load(resources)?;
         m.initialize(0.0)?;
         for k in 0..n {
             let u = inputs(k as f64 * h);

@@ -42,9 +42,9 @@ pub fn idle_power_w(model: MotorModelKind, suction_pa: f64) -> f64 {
         external_force_n: 0.0,
         load_stiffness_n_m: 0.0,
     };
-    a.advance(2.0, &hold);
+    a.advance(2.0, &hold).unwrap();
     let e0 = a.state.energy.electrical_j();
-    a.advance(3.0, &hold);
+    a.advance(3.0, &hold).unwrap();
     assert_eq!(
         a.active_units(),
         0,
@@ -58,30 +58,58 @@ pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
-/// The packaged `vsdeha.fmu`, built once per test process from the release cdylib (which
-/// `.ci/run` builds first: cargo does not build a dependency's cdylib for tests).
-pub fn packaged_fmu() -> PathBuf {
-    static FMU: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
-    FMU.get_or_init(|| {
-        let exe = std::env::current_exe().expect("test executable");
-        let deps = exe.parent().expect("deps dir");
-        let profile_dir = deps.parent().expect("profile dir");
-        let lib = profile_dir.join(format!(
-            "{}vsdeha{}",
-            std::env::consts::DLL_PREFIX,
-            std::env::consts::DLL_SUFFIX
-        ));
-        assert!(
-            lib.is_file(),
-            "{} missing: run `bash .ci/run` (it builds the FMU library first)",
-            lib.display()
-        );
-        let out = profile_dir
+/// The release cdylib that `.ci/run` builds first (cargo does not build a dependency's cdylib
+/// for tests).
+pub fn fmu_library() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable");
+    let deps = exe.parent().expect("deps dir");
+    let profile_dir = deps.parent().expect("profile dir");
+    let lib = profile_dir.join(format!(
+        "{}vsdeha{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ));
+    assert!(
+        lib.is_file(),
+        "{} missing: run `bash .ci/run` (it builds the FMU library first)",
+        lib.display()
+    );
+    lib
+}
+
+/// Every FMU of the family, packaged once per test process: (identifier, path).
+pub fn packaged_fmus() -> Vec<(String, PathBuf)> {
+    static FMUS: std::sync::OnceLock<Vec<(String, PathBuf)>> = std::sync::OnceLock::new();
+    FMUS.get_or_init(|| {
+        let lib = fmu_library();
+        let out = lib
+            .parent()
+            .expect("profile dir")
             .join("test-fmu")
             .join(format!("{}", std::process::id()));
-        vsdeha_harness::package::package(&resources(), &out, Some(&lib)).expect("packaging")
+        let paths = vsdeha_harness::package::package_all(&resources(), &out, Some(&lib))
+            .expect("packaging");
+        vsdeha::fmi::MODELS
+            .iter()
+            .map(|m| m.info.model_identifier.to_string())
+            .zip(paths)
+            .collect()
     })
     .clone()
+}
+
+/// The packaged FMU of this identifier.
+pub fn packaged(identifier: &str) -> PathBuf {
+    packaged_fmus()
+        .into_iter()
+        .find(|(id, _)| id == identifier)
+        .map(|(_, p)| p)
+        .unwrap_or_else(|| panic!("no FMU '{identifier}'"))
+}
+
+/// The packaged `vsdeha.fmu`.
+pub fn packaged_fmu() -> PathBuf {
+    packaged("vsdeha")
 }
 
 /// A copy of the packaged FMU with `edit` applied to each (name, bytes) entry; `None` drops it.

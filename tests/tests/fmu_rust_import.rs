@@ -59,7 +59,7 @@ fn importer_run_equals_the_in_process_model_bit_for_bit() {
     start(&mut inst, 2.0);
     let via_fmi = run_fmu(&mut inst, 0.0, 2000, 1e-3);
 
-    let mut m = VsdehaFmu::instantiate(&resources()).unwrap();
+    let mut m = VsdehaFmu::load(&resources()).unwrap();
     m.initialize(0.0).unwrap();
     let mut in_process = Vec::new();
     for k in 0..2000 {
@@ -268,7 +268,7 @@ fn wrong_guid_or_missing_resource_fails_instantiation() {
                 String::from_utf8(bytes)
                     .unwrap()
                     .replace(
-                        "{6f1c2a4e-3b7d-4e59-a2c8-1d5e9b7a0c31}",
+                        vsdeha::fmi::vsdeha_model::INFO.guid,
                         "{00000000-0000-0000-0000-000000000000}",
                     )
                     .into_bytes(),

@@ -14,7 +14,7 @@ fn spring_step(cfg: VsdehaConfig) -> Vsdeha {
         external_force_n: 0.0,
         load_stiffness_n_m: 2.0e5,
     };
-    a.advance(1.5, &input);
+    a.advance(1.5, &input).unwrap();
     a
 }
 
@@ -65,7 +65,7 @@ fn locked_cylinder_holds_its_load_with_the_pump_idle() {
         load_stiffness_n_m: 0.0,
     };
     for _ in 0..50 {
-        a.advance(0.1, &hold);
+        a.advance(0.1, &hold).unwrap();
         assert_eq!(a.active_units(), 0);
     }
     assert!(
@@ -106,9 +106,9 @@ fn communication_step_does_not_change_the_trajectory() {
     let mut one = Vsdeha::new(cfg.clone(), &data, 0.0);
     let mut ten = Vsdeha::new(cfg, &data, 0.0);
     for _ in 0..30 {
-        one.advance(0.01, &input);
+        one.advance(0.01, &input).unwrap();
         for _ in 0..10 {
-            ten.advance(0.001, &input);
+            ten.advance(0.001, &input).unwrap();
         }
     }
     assert_eq!(
@@ -132,14 +132,14 @@ fn assistive_load_never_runs_away_through_the_normal_return() {
         external_force_n: 1.0e4,
         load_stiffness_n_m: 0.0,
     };
-    a.advance(0.3, &hold);
+    a.advance(0.3, &hold).unwrap();
     let step = RodInput {
         position_reference_m: 0.0495,
         ..hold
     };
     let mut fastest: f64 = 0.0;
     for _ in 0..300 {
-        a.advance(1e-3, &step);
+        a.advance(1e-3, &step).unwrap();
         fastest = fastest.max(a.state.velocity_m_s.abs());
     }
     assert!(fastest < 0.1, "rod ran at {fastest} m/s");

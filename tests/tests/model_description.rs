@@ -1,50 +1,111 @@
-//! The committed modelDescription.xml is what the code's variable table writes, and it parses
-//! as FMI 2.0 with the names and value references of the code.
+//! Each FMU's committed model description is what the code's variable table writes (the root
+//! `modelDescription.xml` is the VSDEHA's, the others live in `fmu/model-descriptions/`), and
+//! it parses as FMI 2.0 with the names and value references of the code. Every FMU carries the
+//! common surface-actuator interface with the same value references.
 
 use fmi_schema::fmi2::Fmi2ModelDescription;
+use std::path::PathBuf;
 use std::str::FromStr;
-use vsdeha::fmi::model::FmuModel;
+use vsdeha::fmi::model::{Causality, FmuModel};
 use vsdeha::fmi::model_description::model_description;
-use vsdeha::fmi::vsdeha_model::VsdehaFmu;
+use vsdeha::fmi::MODELS;
 
-fn committed() -> String {
-    std::fs::read_to_string(
-        vsdeha_tests::resources()
-            .join("..")
-            .join("modelDescription.xml"),
-    )
-    .unwrap()
+fn committed_path(identifier: &str) -> PathBuf {
+    let root = vsdeha_tests::resources().join("..");
+    if identifier == "vsdeha" {
+        root.join("modelDescription.xml")
+    } else {
+        root.join("fmu/model-descriptions")
+            .join(format!("{identifier}.xml"))
+    }
+}
+
+fn models() -> Vec<Box<dyn FmuModel>> {
+    MODELS
+        .iter()
+        .map(|k| (k.instantiate)(&vsdeha_tests::resources()).expect("model loads"))
+        .collect()
 }
 
 #[test]
 fn committed_xml_is_the_generated_one() {
-    assert!(
-        committed() == model_description::<VsdehaFmu>(),
-        "modelDescription.xml is stale: regenerate with `cargo run --release -- model-description > modelDescription.xml`"
-    );
+    for m in models() {
+        let id = m.info().model_identifier;
+        let path = committed_path(id);
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == model_description(m.as_ref()),
+            "{} is stale: regenerate with `cargo run --release -- model-description --model {id} > {}`",
+            path.display(),
+            path.display()
+        );
+    }
 }
 
 #[test]
 fn xml_parses_and_matches_the_variable_table() {
-    let md = Fmi2ModelDescription::from_str(&committed()).expect("fmi-schema parses it");
-    assert_eq!(md.guid, VsdehaFmu::info().guid);
-    let cs = md.co_simulation.as_ref().expect("co-simulation");
-    assert_eq!(cs.model_identifier, "vsdeha");
-    let vars = &md.model_variables.variables;
-    assert_eq!(vars.len(), VsdehaFmu::variables().len());
-    for (x, v) in vars.iter().zip(VsdehaFmu::variables()) {
-        assert_eq!(x.name, v.name);
-        assert_eq!(x.value_reference, v.value_reference, "{}", v.name);
+    for m in models() {
+        let id = m.info().model_identifier;
+        let text = std::fs::read_to_string(committed_path(id)).unwrap();
+        let md = Fmi2ModelDescription::from_str(&text).expect("fmi-schema parses it");
+        assert_eq!(md.guid, m.info().guid);
+        let cs = md.co_simulation.as_ref().expect("co-simulation");
+        assert_eq!(cs.model_identifier, id);
+        let vars = &md.model_variables.variables;
+        assert_eq!(vars.len(), m.variables().len());
+        for (x, v) in vars.iter().zip(m.variables()) {
+            assert_eq!(x.name, v.name);
+            assert_eq!(x.value_reference, v.value_reference, "{id}: {}", v.name);
+        }
+        let mut refs: Vec<(u32, &str)> = m
+            .variables()
+            .iter()
+            .map(|v| (v.value_reference, v.var_type.as_str()))
+            .collect();
+        refs.sort();
+        refs.dedup();
+        assert_eq!(refs.len(), m.variables().len(), "{id}: value references are unique");
     }
-    let mut refs: Vec<u32> = VsdehaFmu::variables()
-        .iter()
-        .map(|v| v.value_reference)
-        .collect();
-    refs.sort();
-    refs.dedup();
-    assert_eq!(
-        refs.len(),
-        VsdehaFmu::variables().len(),
-        "value references are unique"
-    );
+}
+
+/// The contract of the README's interface table: same names, value references, causalities
+/// and units in every FMU; GUIDs and identifiers differ.
+#[test]
+fn every_fmu_has_the_common_interface() {
+    let all = models();
+    let common = [
+        ("deflection_command", Causality::Input, "rad"),
+        ("hinge_moment", Causality::Input, "N.m"),
+        ("deflection", Causality::Output, "rad"),
+        ("deflection_rate", Causality::Output, "rad/s"),
+        ("rod_position", Causality::Output, "m"),
+        ("rod_velocity", Causality::Output, "m/s"),
+        ("electrical_power", Causality::Output, "W"),
+        ("energy_electrical", Causality::Output, "J"),
+        ("energy_hydraulic_input", Causality::Output, "J"),
+        ("energy_mechanical_output", Causality::Output, "J"),
+        ("energy_balance_residual", Causality::Output, "J"),
+        ("lever_arm", Causality::Parameter, "m/rad"),
+        ("neutral_rod_position", Causality::Parameter, "m"),
+        ("deflection_min", Causality::Parameter, "rad"),
+        ("deflection_max", Causality::Parameter, "rad"),
+    ];
+    let first = &all[0];
+    for m in &all {
+        for (name, causality, unit) in common {
+            let v = m
+                .variables()
+                .iter()
+                .find(|v| v.name == name)
+                .unwrap_or_else(|| panic!("{} lacks {name}", m.info().model_identifier));
+            let v0 = first.variables().iter().find(|v| v.name == name).unwrap();
+            assert_eq!(v.causality, causality, "{name}");
+            assert_eq!(v.unit, Some(unit), "{name}");
+            assert_eq!(v.value_reference, v0.value_reference, "{name}");
+        }
+    }
+    let mut guids: Vec<&str> = all.iter().map(|m| m.info().guid).collect();
+    guids.sort();
+    guids.dedup();
+    assert_eq!(guids.len(), all.len(), "GUIDs differ");
 }

@@ -229,7 +229,7 @@ pub fn run_case(
                 input.external_force_n + input.load_stiffness_n_m * act.state.position_m,
             );
         }
-        act.advance(chunk, &input);
+        act.advance(chunk, &input).map_err(ModelError::Invalid)?;
         if k % 1000 == 0 {
             progress(t);
         }

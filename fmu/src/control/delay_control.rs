@@ -23,6 +23,14 @@ pub struct DelayControl {
 }
 
 impl DelayControl {
+    /// Number of valves it drives (a saved state must match the actuator it is put into).
+    pub fn channels(&self) -> usize {
+        self.input
+            .len()
+            .min(self.output.len())
+            .min(self.due_s.len())
+    }
+
     pub fn new(channels: usize, energise_delay_s: f64, deenergise_delay_s: f64) -> Self {
         DelayControl {
             energise_delay_s,

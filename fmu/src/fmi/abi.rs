@@ -8,12 +8,8 @@
 #![allow(non_camel_case_types, non_snake_case, clippy::missing_safety_doc)]
 
 use super::instance::{Instance, Logger, Status};
-use super::vsdeha_model::VsdehaFmu;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-
-/// The model this library exports.
-type Model = VsdehaFmu;
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -98,11 +94,11 @@ fn status(s: Status) -> fmi2Status {
 const ERROR: fmi2Status = Status::Error as fmi2Status;
 
 /// Runs `f` on the instance behind `c`, catching panics (reported as Error, instance in error).
-unsafe fn with(c: fmi2Component, f: impl FnOnce(&mut Instance<Model>) -> fmi2Status) -> fmi2Status {
+unsafe fn with(c: fmi2Component, f: impl FnOnce(&mut Instance) -> fmi2Status) -> fmi2Status {
     if c.is_null() {
         return ERROR;
     }
-    let inst = &mut *(c as *mut Instance<Model>);
+    let inst = &mut *(c as *mut Instance);
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(s) => s,
         Err(p) => {
@@ -203,7 +199,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(p) => p,
             Err(e) => return fail(&logger, &e),
         };
-        match Instance::<Model>::new(name, &guid, &resources, Box::new(logger), loggingOn != 0) {
+        // one library serves every model of the family: the GUID says which this FMU is
+        let Some(kind) = super::model_by_guid(&guid) else {
+            return fail(
+                &logger,
+                &format!("GUID '{guid}' is not one of this library's FMUs"),
+            );
+        };
+        match Instance::new(name, kind, &resources, Box::new(logger), loggingOn != 0) {
             Ok(inst) => {
                 inst.log(
                     Status::Ok,
@@ -229,7 +232,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if !c.is_null() {
         let _ = catch_unwind(AssertUnwindSafe(|| {
-            drop(Box::from_raw(c as *mut Instance<Model>))
+            drop(Box::from_raw(c as *mut Instance))
         }));
     }
 }
@@ -576,6 +579,9 @@ pub unsafe extern "C" fn fmi2GetStatus(
     _value: *mut fmi2Status,
 ) -> fmi2Status {
     with(c, |i| {
+        if let Err(s) = i.check_status_call("fmi2GetStatus") {
+            return status(s);
+        }
         i.log(
             Status::Discard,
             "logStatusDiscard",
@@ -592,6 +598,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     with(c, |i| {
+        if let Err(s) = i.check_status_call("fmi2GetRealStatus") {
+            return status(s);
+        }
         if kind == FMI2_LAST_SUCCESSFUL_TIME && !value.is_null() {
             *value = i.last_successful_time();
             return status(Status::Ok);
@@ -612,6 +621,9 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
     with(c, |i| {
+        if let Err(s) = i.check_status_call("fmi2GetIntegerStatus") {
+            return status(s);
+        }
         i.log(
             Status::Discard,
             "logStatusDiscard",
@@ -628,6 +640,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     with(c, |i| {
+        if let Err(s) = i.check_status_call("fmi2GetBooleanStatus") {
+            return status(s);
+        }
         if kind == FMI2_TERMINATED && !value.is_null() {
             *value = 0;
             return status(Status::Ok);
@@ -648,6 +663,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _value: *mut fmi2String,
 ) -> fmi2Status {
     with(c, |i| {
+        if let Err(s) = i.check_status_call("fmi2GetStringStatus") {
+            return status(s);
+        }
         i.log(
             Status::Discard,
             "logStatusDiscard",

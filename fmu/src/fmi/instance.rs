@@ -2,7 +2,7 @@
 //! checked against the state; a refused call returns Error (or Discard) with a log message and,
 //! for Error, leaves the instance in the error state, from which fmi2Reset brings it back.
 
-use super::model::{FmuModel, VarType, Variable};
+use super::model::{FmuModel, SetOutcome, VarType, Variable};
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,10 +32,10 @@ pub trait Logger: Send {
     fn log(&self, status: Status, category: &str, message: &str);
 }
 
-pub struct Instance<M: FmuModel> {
+pub struct Instance {
     pub name: String,
     pub phase: Phase,
-    pub model: M,
+    pub model: Box<dyn FmuModel>,
     logger: Box<dyn Logger>,
     logging_on: bool,
     categories: Vec<String>,
@@ -43,25 +43,21 @@ pub struct Instance<M: FmuModel> {
     last_successful_time_s: f64,
 }
 
-/// Saved instance: the phase and the model's bytes.
-const STATE_MAGIC: &[u8; 8] = b"VSDEHA01";
+/// Saved instance: this layout's tag and version, the model's identifier and GUID (a state is
+/// only ever restored into the model that saved it), then the phase and the model's bytes.
+const STATE_MAGIC: &[u8; 8] = b"ACTFMU02";
 
-impl<M: FmuModel> Instance<M> {
+impl Instance {
+    /// An instance of the model `kind` (chosen by the caller from the GUID).
     pub fn new(
         name: String,
-        guid: &str,
+        kind: &super::model::ModelKind,
         resources: &std::path::Path,
         logger: Box<dyn Logger>,
         logging_on: bool,
     ) -> Result<Self, (Box<dyn Logger>, String)> {
-        let info = M::info();
-        if guid != info.guid {
-            return Err((
-                logger,
-                format!("GUID '{guid}' does not match this FMU's '{}'", info.guid),
-            ));
-        }
-        match M::instantiate(resources) {
+        let info = kind.info;
+        match (kind.instantiate)(resources) {
             Ok(model) => Ok(Instance {
                 name,
                 phase: Phase::Instantiated,
@@ -113,7 +109,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
-        let known: Vec<&str> = M::info().log_categories.iter().map(|c| c.0).collect();
+        let known: Vec<&str> = self.model.info().log_categories.iter().map(|c| c.0).collect();
         for c in categories {
             if !known.contains(&c.as_str()) {
                 return self.error(format!("fmi2SetDebugLogging: unknown log category '{c}'"));
@@ -192,8 +188,9 @@ impl<M: FmuModel> Instance<M> {
         Status::Ok
     }
 
-    fn variable(vr: u32, t: VarType) -> Option<&'static Variable> {
-        M::variables()
+    fn variable(&self, vr: u32, t: VarType) -> Option<&Variable> {
+        self.model
+            .variables()
             .iter()
             .find(|v| v.value_reference == vr && v.var_type == t)
     }
@@ -209,7 +206,7 @@ impl<M: FmuModel> Instance<M> {
                 Phase::Error,
             ],
         )?;
-        if let Some(vr) = vrs.iter().find(|&&vr| Self::variable(vr, t).is_none()) {
+        if let Some(vr) = vrs.iter().find(|&&vr| self.variable(vr, t).is_none()) {
             return Err(self.error(format!("{call}: unknown value reference {vr}")));
         }
         Ok(())
@@ -222,27 +219,31 @@ impl<M: FmuModel> Instance<M> {
         t: VarType,
         vrs: &[u32],
         out: &mut [T],
-        read: fn(&mut M, u32) -> T,
+        read: fn(&mut dyn FmuModel, u32) -> T,
     ) -> Status {
         if let Err(s) = self.check_get(call, vrs, t) {
             return s;
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = read(&mut self.model, *vr);
+            *o = read(self.model.as_mut(), *vr);
         }
         Status::Ok
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        self.get_values("fmi2GetReal", VarType::Real, vrs, out, M::get_real)
+        self.get_values("fmi2GetReal", VarType::Real, vrs, out, |m, r| m.get_real(r))
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_values("fmi2GetInteger", VarType::Integer, vrs, out, M::get_integer)
+        self.get_values("fmi2GetInteger", VarType::Integer, vrs, out, |m, r| {
+            m.get_integer(r)
+        })
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
-        self.get_values("fmi2GetBoolean", VarType::Boolean, vrs, out, M::get_boolean)
+        self.get_values("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, r| {
+            m.get_boolean(r)
+        })
     }
 
     fn check_set(&mut self, call: &str, vrs: &[u32], t: VarType) -> Result<(), Status> {
@@ -256,7 +257,7 @@ impl<M: FmuModel> Instance<M> {
         )?;
         let initialized = self.phase == Phase::StepComplete;
         for &vr in vrs {
-            let Some(v) = Self::variable(vr, t) else {
+            let Some(v) = self.variable(vr, t) else {
                 return Err(self.error(format!("{call}: unknown value reference {vr}")));
             };
             if !v.settable(initialized) {
@@ -275,24 +276,30 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Checks a set call, then writes each value with `write`; a value the model refuses is an
-    /// error.
+    /// error, one it clamps a warning.
     fn set_values<T: Copy>(
         &mut self,
         call: &str,
         t: VarType,
         vrs: &[u32],
         values: &[T],
-        write: fn(&mut M, u32, T) -> Result<(), String>,
+        write: fn(&mut dyn FmuModel, u32, T) -> SetOutcome,
     ) -> Status {
         if let Err(s) = self.check_set(call, vrs, t) {
             return s;
         }
+        let mut status = Status::Ok;
         for (vr, v) in vrs.iter().zip(values) {
-            if let Err(e) = write(&mut self.model, *vr, *v) {
-                return self.error(format!("{call}: {e}"));
+            match write(self.model.as_mut(), *vr, *v) {
+                Ok(None) => {}
+                Ok(Some(w)) => {
+                    self.log(Status::Warning, "logStatusWarning", &format!("{call}: {w}"));
+                    status = Status::Warning;
+                }
+                Err(e) => return self.error(format!("{call}: {e}")),
             }
         }
-        Status::Ok
+        status
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
@@ -304,7 +311,9 @@ impl<M: FmuModel> Instance<M> {
                 "fmi2SetReal: value reference {vr} set to {v}: values must be finite"
             ));
         }
-        self.set_values("fmi2SetReal", VarType::Real, vrs, values, M::set_real)
+        self.set_values("fmi2SetReal", VarType::Real, vrs, values, |m, r, v| {
+            m.set_real(r, v)
+        })
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
@@ -313,7 +322,7 @@ impl<M: FmuModel> Instance<M> {
             VarType::Integer,
             vrs,
             values,
-            M::set_integer,
+            |m, r, v| m.set_integer(r, v),
         )
     }
 
@@ -323,7 +332,7 @@ impl<M: FmuModel> Instance<M> {
             VarType::Boolean,
             vrs,
             values,
-            M::set_boolean,
+            |m, r, v| m.set_boolean(r, v),
         )
     }
 
@@ -370,23 +379,44 @@ impl<M: FmuModel> Instance<M> {
         self.last_successful_time_s
     }
 
-    /// Serialised state: magic, phase, last successful time, stop time, model bytes.
-    pub fn save(&mut self) -> Result<Vec<u8>, Status> {
+    /// Every phase after instantiation: the standard's state table (and the Reference FMUs'
+    /// masks) allow fmi2GetFMUstate and fmi2SetFMUstate in all of them.
+    const STATE_PHASES: [Phase; 6] = [
+        Phase::Instantiated,
+        Phase::InitializationMode,
+        Phase::StepComplete,
+        Phase::StepFailed,
+        Phase::Terminated,
+        Phase::Error,
+    ];
+
+    /// The status getters (fmi2GetStatus, fmi2Get*Status) are for a slave that has stepped.
+    pub fn check_status_call(&mut self, call: &str) -> Result<(), Status> {
         self.require(
-            "fmi2GetFMUstate",
-            &[
-                Phase::InitializationMode,
-                Phase::StepComplete,
-                Phase::StepFailed,
-                Phase::Terminated,
-            ],
-        )?;
+            call,
+            &[Phase::StepComplete, Phase::StepFailed, Phase::Terminated],
+        )
+    }
+
+    /// The identity written into and checked on every saved state.
+    fn identity(&self) -> String {
+        let info = self.model.info();
+        format!("{} {}", info.model_identifier, info.guid)
+    }
+
+    /// Serialised state: magic, identity length and identity, phase, last successful time, stop
+    /// time, model bytes.
+    pub fn save(&mut self) -> Result<Vec<u8>, Status> {
+        self.require("fmi2GetFMUstate", &Self::STATE_PHASES)?;
         let model = match self.model.save_state() {
             Ok(b) => b,
             Err(e) => return Err(self.error(format!("fmi2GetFMUstate: {e}"))),
         };
-        let mut out = Vec::with_capacity(model.len() + 32);
+        let id = self.identity();
+        let mut out = Vec::with_capacity(model.len() + id.len() + 40);
         out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&(id.len() as u32).to_le_bytes());
+        out.extend_from_slice(id.as_bytes());
         out.push(self.phase as u8);
         out.extend_from_slice(&self.last_successful_time_s.to_le_bytes());
         out.extend_from_slice(&self.stop_time_s.unwrap_or(f64::NAN).to_le_bytes());
@@ -395,31 +425,42 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn restore(&mut self, bytes: &[u8]) -> Status {
-        if let Err(s) = self.require(
-            "fmi2SetFMUstate",
-            &[
-                Phase::Instantiated,
-                Phase::InitializationMode,
-                Phase::StepComplete,
-                Phase::StepFailed,
-                Phase::Terminated,
-            ],
-        ) {
+        if let Err(s) = self.require("fmi2SetFMUstate", &Self::STATE_PHASES) {
             return s;
         }
-        if bytes.len() < 25 || &bytes[..8] != STATE_MAGIC {
-            return self.error("fmi2SetFMUstate: not a state of this FMU".into());
+        if bytes.len() < 12 || &bytes[..8] != STATE_MAGIC {
+            return self.error("fmi2SetFMUstate: not a saved state of these FMUs".into());
         }
-        let phase = match bytes[8] {
+        let id_len = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]) as usize;
+        let Some(id) = bytes.get(12..12 + id_len) else {
+            return self.error("fmi2SetFMUstate: corrupt state (identity)".into());
+        };
+        let id = String::from_utf8_lossy(id).into_owned();
+        let own = self.identity();
+        if id != own {
+            return self.error(format!(
+                "fmi2SetFMUstate: the state was saved by '{id}', this FMU is '{own}'"
+            ));
+        }
+        let rest = &bytes[12 + id_len..];
+        if rest.len() < 17 {
+            return self.error("fmi2SetFMUstate: corrupt state (too short)".into());
+        }
+        let phase = match rest[0] {
+            x if x == Phase::Instantiated as u8 => Phase::Instantiated,
             x if x == Phase::InitializationMode as u8 => Phase::InitializationMode,
             x if x == Phase::StepComplete as u8 => Phase::StepComplete,
             x if x == Phase::StepFailed as u8 => Phase::StepFailed,
             x if x == Phase::Terminated as u8 => Phase::Terminated,
+            x if x == Phase::Error as u8 => Phase::Error,
             _ => return self.error("fmi2SetFMUstate: corrupt state (phase)".into()),
         };
-        let f = |k: usize| f64::from_le_bytes(bytes[k..k + 8].try_into().unwrap_or([0; 8]));
-        let (last, stop) = (f(9), f(17));
-        if let Err(e) = self.model.restore_state(&bytes[25..]) {
+        let f = |k: usize| f64::from_le_bytes(rest[k..k + 8].try_into().unwrap_or([0; 8]));
+        let (last, stop) = (f(1), f(9));
+        if !last.is_finite() || stop.is_infinite() {
+            return self.error("fmi2SetFMUstate: corrupt state (times)".into());
+        }
+        if let Err(e) = self.model.restore_state(&rest[17..]) {
             return self.error(format!("fmi2SetFMUstate: {e}"));
         }
         self.phase = phase;

@@ -194,31 +194,46 @@ pub struct ModelInfo {
     pub units: &'static [UnitDef],
 }
 
-/// What an actuator gives the FMI layer. Errors are messages for the log.
-pub trait FmuModel: Sized + Send + 'static {
-    fn info() -> &'static ModelInfo;
-    fn variables() -> &'static [Variable];
+/// Whether a value was taken as given, or clamped into its range (the message says how).
+pub type SetOutcome = Result<Option<String>, String>;
 
-    /// Loads the model's data from the FMU's resources directory.
-    fn instantiate(resources: &std::path::Path) -> Result<Self, String>;
+/// What a model gives the FMI layer, as an object (one library serves every model, chosen by
+/// the GUID at instantiation). Errors are messages for the log.
+pub trait FmuModel: Send {
+    fn info(&self) -> &'static ModelInfo;
+    /// The variable table; parameter start values come from the model's configuration file.
+    fn variables(&self) -> &[Variable];
+
     /// Back to the state right after instantiation (all start values).
     fn reset(&mut self);
 
     fn get_real(&mut self, vr: u32) -> f64;
     fn get_integer(&mut self, vr: u32) -> i32;
     fn get_boolean(&mut self, vr: u32) -> bool;
-    /// The value is finite and the variable settable; the model checks its own ranges.
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String>;
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String>;
+    /// The value is finite and the variable settable (checked by the caller); the model checks
+    /// its range: `Ok(Some(msg))` when it clamped the value (a warning), `Err` when it refused.
+    fn set_real(&mut self, vr: u32, value: f64) -> SetOutcome;
+    fn set_integer(&mut self, vr: u32, value: i32) -> SetOutcome;
+    fn set_boolean(&mut self, vr: u32, value: bool) -> SetOutcome;
 
     /// Called by fmi2ExitInitializationMode with the start time: build from the parameters.
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String>;
-    /// Advances from the model's time by `h` (> 0, finite, checked by the caller).
+    /// Advances from the model's time by `h` (> 0, finite, checked by the caller). An error
+    /// means the step could not be completed (fmi2Discard).
     fn do_step(&mut self, h: f64) -> Result<(), String>;
     fn time_s(&self) -> f64;
 
     /// Everything needed to continue exactly from here.
     fn save_state(&self) -> Result<Vec<u8>, String>;
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String>;
+}
+
+/// One kind of FMU the library exports: its identity, how to make an instance from the FMU's
+/// resources folder, and which resource files its package carries.
+#[derive(Clone, Copy)]
+pub struct ModelKind {
+    pub info: &'static ModelInfo,
+    pub instantiate: fn(&std::path::Path) -> Result<Box<dyn FmuModel>, String>,
+    /// files under `resources/` that the FMU reads (packaged into its `resources/`)
+    pub resources: &'static [&'static str],
 }

@@ -17,14 +17,14 @@ fn num(v: f64) -> String {
     format!("{v:?}")
 }
 
-pub fn model_description<M: FmuModel>() -> String {
-    let info = M::info();
-    let vars = M::variables();
+pub fn model_description(model: &dyn FmuModel) -> String {
+    let info = model.info();
+    let vars = model.variables();
     let mut x = String::new();
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" generationTool="vsdeha-fmu {}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" generationTool="actuator FMUs of vsdeha-fmu {}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
         esc(info.model_name),
         esc(info.guid),
         esc(info.description),

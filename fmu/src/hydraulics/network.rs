@@ -140,6 +140,8 @@ pub struct Solution {
     pub y: Vector,
     pub iterations: u32,
     pub converged: bool,
+    /// scaled residual norm at the last assembled iterate (for the failure message)
+    pub residual_norm: f64,
 }
 
 /// Damped Newton: full steps while they reduce the scaled residual, halved otherwise. The
@@ -166,6 +168,7 @@ pub fn solve(
                 y,
                 iterations: it,
                 converged: false,
+                residual_norm: norm,
             };
         };
         // an update already inside the tolerance is accepted as it is: no line search needed
@@ -174,6 +177,7 @@ pub fn solve(
                 y: y + delta,
                 iterations: it,
                 converged: true,
+                residual_norm: norm,
             };
         }
         let mut lambda = 1.0;
@@ -201,6 +205,7 @@ pub fn solve(
         y,
         iterations: max_iterations,
         converged: false,
+        residual_norm: norm,
     }
 }
 

@@ -180,8 +180,38 @@ impl Vsdeha {
         );
     }
 
-    /// Implicit hydraulic–mechanical step at shaft speed `omega`.
-    pub(super) fn solve_hydraulics(&mut self, dt: f64, omega: f64, input: &RodInput) -> [f64; 3] {
+    /// Implicit hydraulic–mechanical step at shaft speed `omega`, with its energy booked. A
+    /// Newton solve that does not converge is never accepted: the step is retried as two
+    /// halves, down to an eighth; failing that, the error names the time and the residual and
+    /// the state is left at the last accepted sub-step.
+    pub(super) fn hydraulic_step(
+        &mut self,
+        dt: f64,
+        omega: f64,
+        input: &RodInput,
+        depth: u32,
+    ) -> Result<(), String> {
+        match self.solve_hydraulics(dt, omega, input) {
+            Ok(forces) => {
+                self.account(dt, omega, forces);
+                Ok(())
+            }
+            Err(_) if depth < 3 => {
+                self.state.newton_retries += 1;
+                self.hydraulic_step(0.5 * dt, omega, input, depth + 1)?;
+                self.hydraulic_step(0.5 * dt, omega, input, depth + 1)
+            }
+            Err(residual) => Err(format!(
+                "the hydraulic solve did not converge at t = {:.6} s even at a step of {:.3e} s \
+                 (scaled residual {residual:.3e})",
+                self.state.time_s, dt
+            )),
+        }
+    }
+
+    /// One implicit solve; on success the state is moved to its end and the friction, load and
+    /// end-stop forces returned; on failure the state is untouched and the residual returned.
+    fn solve_hydraulics(&mut self, dt: f64, omega: f64, input: &RodInput) -> Result<[f64; 3], f64> {
         let n = self.n_units();
         let (i_s, i_e, i_r, i_v) = (n, n + 1, n + 2, n + 3);
         let nu = n + 4;
@@ -259,6 +289,9 @@ impl Vsdeha {
             asm.jacobian[(i_v, i_r)] = cyl.area_retract_m2;
         };
         let solution = network::solve(nu, old, &unit_scale, &eq_scale, &tolerance, 20, assemble);
+        if !solution.converged || !solution.y.iter().all(|v| v.is_finite()) {
+            return Err(solution.residual_norm);
+        }
         let y = solution.y;
         let iterations = solution.iterations;
         let friction_eval = s0.friction.evaluate(&friction, dt, y[i_v]);
@@ -279,7 +312,7 @@ impl Vsdeha {
         s.friction.bristle_m = friction_eval.bristle_m;
         let (f_load, _) = Self::load_force(input, s.position_m);
         let (f_stop, _) = cyl.end_stop(s.position_m);
-        [friction_eval.force_n, f_load, f_stop]
+        Ok([friction_eval.force_n, f_load, f_stop])
     }
 
     /// Integrates the hydraulic part of the ledger over the accepted step.

@@ -30,16 +30,7 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
 
-/// Inputs held over a step.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct RodInput {
-    /// rod position reference from the stroke's retracted end, m
-    pub position_reference_m: f64,
-    /// external force on the rod, positive resisting extension, N
-    pub external_force_n: f64,
-    /// load stiffness adding k·x to that force (spring load of §7.3), N/m
-    pub load_stiffness_n_m: f64,
-}
+pub use crate::actuator::RodInput;
 
 /// Everything that changes in time. Serialisable: an FMU state is this struct.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -74,6 +65,9 @@ pub struct VsdehaState {
     pub newton_iterations_max: u32,
     pub newton_iterations_total: u64,
     pub steps_total: u64,
+    /// hydraulic steps whose Newton solve did not converge and were retried as two halves
+    #[serde(default)]
+    pub newton_retries: u64,
 }
 
 /// The actuator: fixed data plus state.
@@ -182,6 +176,7 @@ impl Vsdeha {
             newton_iterations_max: 0,
             newton_iterations_total: 0,
             steps_total: 0,
+            newton_retries: 0,
         };
         let mut v = Vsdeha {
             config,
@@ -290,7 +285,7 @@ impl Vsdeha {
     }
 
     /// Advances one internal step.
-    fn internal_step(&mut self, dt: f64, input: &RodInput) {
+    fn internal_step(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
         if self.state.time_s + 1e-12 >= self.state.next_control_s {
             self.control(input);
             self.state.next_control_s += self.config.control.sample_period_s;
@@ -312,15 +307,16 @@ impl Vsdeha {
         );
         s.electrical_power_w = out.electrical_power_w;
         let omega = out.speed_rad_s;
-        let forces = self.solve_hydraulics(dt, omega, input);
-        self.account(dt, omega, forces);
-        self.state.time_s += dt;
+        let t0 = self.state.time_s;
+        self.hydraulic_step(dt, omega, input, 0)?;
+        self.state.time_s = t0 + dt;
+        Ok(())
     }
 
     /// Advances by `dt` (any length) in internal steps of exactly `config.step_s`; a length that
     /// is not a whole number of internal steps ends with one shorter step. Ten calls of 1 ms
     /// therefore run the very same internal steps as one call of 10 ms.
-    pub fn advance(&mut self, dt: f64, input: &RodInput) {
+    pub fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
         let h = self.config.step_s;
         let ratio = dt / h;
         let whole = ratio.round();
@@ -330,11 +326,12 @@ impl Vsdeha {
             (ratio.floor() as usize, dt - ratio.floor() * h)
         };
         for _ in 0..n {
-            self.internal_step(h, input);
+            self.internal_step(h, input)?;
         }
         if rest > 1e-12 {
-            self.internal_step(rest, input);
+            self.internal_step(rest, input)?;
         }
+        Ok(())
     }
 
     pub fn speed_rad_s(&self) -> f64 {
@@ -348,5 +345,38 @@ impl Vsdeha {
 
     pub fn locked(&self) -> bool {
         self.state.demand.1
+    }
+}
+
+impl crate::actuator::SurfaceActuator for Vsdeha {
+    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
+        Vsdeha::advance(self, dt, input)
+    }
+    fn time_s(&self) -> f64 {
+        self.state.time_s
+    }
+    fn set_time_s(&mut self, t: f64) {
+        self.state.time_s = t;
+        self.state.next_control_s = t;
+    }
+    fn rod_position_m(&self) -> f64 {
+        self.state.position_m
+    }
+    fn rod_velocity_m_s(&self) -> f64 {
+        self.state.velocity_m_s
+    }
+    fn electrical_power_w(&self) -> f64 {
+        self.state.electrical_power_w
+    }
+    /// Hydraulic input is the pump units' output (eq. 7.3), mechanical output the work on the
+    /// load (eq. 7.5).
+    fn energies(&self) -> crate::actuator::ActuatorEnergies {
+        let e = &self.state.energy;
+        crate::actuator::ActuatorEnergies {
+            electrical_j: e.electrical_j(),
+            hydraulic_input_j: e.dhp_hydraulic_j,
+            mechanical_output_j: e.cylinder_mechanical_j,
+            balance_residual_j: e.residual_j(),
+        }
     }
 }

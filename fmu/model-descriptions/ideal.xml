@@ -1,0 +1,151 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ideal" guid="{b0d2c7e1-5a43-4f8e-9c61-2e7f3a9d4b10}" description="ADMIRE's built-in control-surface actuator: computation delay, rate limit, first-order response; lossless" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ideal" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/rad">
+      <BaseUnit m="1" rad="-1"/>
+      <DisplayUnit name="mm/deg" factor="17.453292519943297"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+      <DisplayUnit name="L/min" factor="60000.0"/>
+    </Unit>
+    <Unit name="m2/s">
+      <BaseUnit m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="instance life cycle"/>
+    <Category name="logStatusWarning" description="warnings (values clamped into their range)"/>
+    <Category name="logStatusDiscard" description="steps the model could not complete"/>
+    <Category name="logStatusError" description="refused calls and bad values"/>
+    <Category name="logCalls" description="every call into the FMU"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="3.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 --><ScalarVariable name="deflection_command" valueReference="0" causality="input" variability="continuous" description="surface deflection command, trailing edge down positive; outside [deflection_min, deflection_max] it is clamped (warning)">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 --><ScalarVariable name="deflection" valueReference="10" causality="output" variability="continuous" description="surface deflection">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 4 --><ScalarVariable name="deflection_rate" valueReference="11" causality="output" variability="continuous" description="surface deflection rate">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 5 --><ScalarVariable name="rod_position" valueReference="12" causality="output" variability="continuous" description="rod position from the retracted end">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 6 --><ScalarVariable name="rod_velocity" valueReference="13" causality="output" variability="continuous" description="rod velocity, extending positive">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 7 --><ScalarVariable name="electrical_power" valueReference="21" causality="output" variability="continuous" description="electrical input power at the actuator's power source (or its stated electrical equivalent)">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 8 --><ScalarVariable name="energy_electrical" valueReference="22" causality="output" variability="continuous" description="cumulative electrical input (or its stated electrical equivalent)">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 9 --><ScalarVariable name="energy_hydraulic_input" valueReference="28" causality="output" variability="continuous" description="cumulative hydraulic energy delivered into the actuator's own circuit (pump output, or drawn from the supply lines)">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 10 --><ScalarVariable name="energy_mechanical_output" valueReference="29" causality="output" variability="continuous" description="cumulative work done on the load">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 11 --><ScalarVariable name="energy_balance_residual" valueReference="27" causality="output" variability="continuous" description="input less outputs, losses and stored energy: the numerics' error">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 12 --><ScalarVariable name="lever_arm" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="rod travel per radian of surface deflection">
+      <Real unit="m/rad" min="0.001" max="1.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 13 --><ScalarVariable name="neutral_rod_position" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="rod position at zero deflection">
+      <Real unit="m" min="0.0" max="1.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 14 --><ScalarVariable name="deflection_min" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="lower surface limit">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="-0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- index 15 --><ScalarVariable name="deflection_max" valueReference="303" causality="parameter" variability="fixed" initial="exact" description="upper surface limit">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- index 16 --><ScalarVariable name="bandwidth" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="first-order bandwidth (ADMIRE: 20 rad/s)">
+      <Real unit="1/s" min="0.1" max="1000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 17 --><ScalarVariable name="delay" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="computation delay in front (ADMIRE: 0.02 s)">
+      <Real unit="s" min="0.0" max="1.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 18 --><ScalarVariable name="rate_limit" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="surface rate limit (elevons: 150 deg/s)">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.001" max="100.0" start="2.6179938779914944"/>
+    </ScalarVariable>
+    <!-- index 19 --><ScalarVariable name="internal_step" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="internal step">
+      <Real unit="s" min="1e-6" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

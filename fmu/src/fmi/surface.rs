@@ -1,0 +1,509 @@
+//! The surface-actuator interface every actuator FMU shares, written once.
+//!
+//! Inputs `deflection_command` and `hinge_moment`; outputs deflection, its rate, rod position
+//! and velocity, electrical power and the four energies every architecture reports alike;
+//! parameters for the lever arm, the neutral rod position and the surface limits. The lever-arm
+//! conversion (hinge moment to rod force, rod travel to deflection), range checks, start
+//! values, reset, initialisation, stepping and the saved state live here; an architecture adds
+//! its own variables, parameters and physics through [`ActuatorModel`].
+//!
+//! Value references: the common ones below (0–29 and 300–303) are the same in every FMU; a
+//! model's own variables use 30–99 (Real outputs), 100–199 (Integer outputs), 200–299
+//! (Boolean outputs), 304–399 (Real parameters), 400–499 (Integer parameters).
+
+use super::model::{Causality::*, FmuModel, ModelInfo, SetOutcome, UnitDef, VarType, Variable};
+use crate::actuator::{RodInput, SurfaceActuator, SurfaceKinematics};
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use std::path::Path;
+
+pub mod vr {
+    pub const DEFLECTION_COMMAND: u32 = 0;
+    pub const HINGE_MOMENT: u32 = 1;
+    pub const DEFLECTION: u32 = 10;
+    pub const DEFLECTION_RATE: u32 = 11;
+    pub const ROD_POSITION: u32 = 12;
+    pub const ROD_VELOCITY: u32 = 13;
+    pub const ELECTRICAL_POWER: u32 = 21;
+    pub const ENERGY_ELECTRICAL: u32 = 22;
+    pub const ENERGY_BALANCE_RESIDUAL: u32 = 27;
+    pub const ENERGY_HYDRAULIC_INPUT: u32 = 28;
+    pub const ENERGY_MECHANICAL_OUTPUT: u32 = 29;
+    pub const LEVER_ARM: u32 = 300;
+    pub const NEUTRAL_ROD_POSITION: u32 = 301;
+    pub const DEFLECTION_MIN: u32 = 302;
+    pub const DEFLECTION_MAX: u32 = 303;
+}
+
+/// Largest lever arm a surface may be given, m/rad (the declared range of `lever_arm`).
+const LEVER_ARM_MAX_M: f64 = 1.0;
+/// Largest command magnitude that means anything for a control surface, rad.
+const COMMAND_LIMIT_RAD: f64 = std::f64::consts::FRAC_PI_2;
+
+const fn unit(
+    name: &'static str,
+    [kg, m, s, a, rad]: [i32; 5],
+    display: &'static [(&'static str, f64)],
+) -> UnitDef {
+    UnitDef {
+        name,
+        kg,
+        m,
+        s,
+        a,
+        rad,
+        display,
+    }
+}
+
+/// The units every actuator FMU declares (SI; display units for the tools).
+pub const UNITS: &[UnitDef] = &[
+    unit("rad", [0, 0, 0, 0, 1], &[("deg", 57.29577951308232)]),
+    unit(
+        "rad/s",
+        [0, 0, -1, 0, 1],
+        &[("rpm", 9.549296585513721), ("deg/s", 57.29577951308232)],
+    ),
+    unit("m", [0, 1, 0, 0, 0], &[("mm", 1000.0)]),
+    unit("m/s", [0, 1, -1, 0, 0], &[("mm/s", 1000.0)]),
+    unit("m/rad", [0, 1, 0, 0, -1], &[("mm/deg", 17.453292519943297)]),
+    unit("Pa", [1, -1, -2, 0, 0], &[("bar", 1.0e-5), ("MPa", 1.0e-6)]),
+    unit("m3/s", [0, 3, -1, 0, 0], &[("L/min", 60000.0)]),
+    unit("m2/s", [0, 2, -1, 0, 0], &[]),
+    unit("N.m", [1, 2, -2, 0, 0], &[]),
+    unit("W", [1, 2, -3, 0, 0], &[("kW", 1.0e-3)]),
+    unit("J", [1, 2, -2, 0, 0], &[("kJ", 1.0e-3)]),
+    unit("kg", [1, 0, 0, 0, 0], &[]),
+    unit("s", [0, 0, 1, 0, 0], &[("ms", 1000.0)]),
+    unit("1/s", [0, 0, -1, 0, 0], &[]),
+];
+
+/// The log categories every actuator FMU offers.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "instance life cycle"),
+    ("logStatusWarning", "warnings (values clamped into their range)"),
+    ("logStatusDiscard", "steps the model could not complete"),
+    ("logStatusError", "refused calls and bad values"),
+    ("logCalls", "every call into the FMU"),
+];
+
+/// The common variables; `hinge_limit_nm` is the declared range of `hinge_moment` and the
+/// kinematics give the parameters' start values.
+fn common_variables(k: &SurfaceKinematics, hinge_limit_nm: f64) -> Vec<Variable> {
+    use vr::*;
+    vec![
+        Variable::real("deflection_command", DEFLECTION_COMMAND, Input, "rad", "surface deflection command, trailing edge down positive; outside [deflection_min, deflection_max] it is clamped (warning)").start(0.0).display("deg").range(-COMMAND_LIMIT_RAD, COMMAND_LIMIT_RAD),
+        Variable::real("hinge_moment", HINGE_MOMENT, Input, "N.m", "aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm").start(0.0).range(-hinge_limit_nm, hinge_limit_nm),
+        Variable::real("deflection", DEFLECTION, Output, "rad", "surface deflection").display("deg"),
+        Variable::real("deflection_rate", DEFLECTION_RATE, Output, "rad/s", "surface deflection rate").display("deg/s"),
+        Variable::real("rod_position", ROD_POSITION, Output, "m", "rod position from the retracted end").display("mm"),
+        Variable::real("rod_velocity", ROD_VELOCITY, Output, "m/s", "rod velocity, extending positive"),
+        Variable::real("electrical_power", ELECTRICAL_POWER, Output, "W", "electrical input power at the actuator's power source (or its stated electrical equivalent)"),
+        Variable::real("energy_electrical", ENERGY_ELECTRICAL, Output, "J", "cumulative electrical input (or its stated electrical equivalent)"),
+        Variable::real("energy_hydraulic_input", ENERGY_HYDRAULIC_INPUT, Output, "J", "cumulative hydraulic energy delivered into the actuator's own circuit (pump output, or drawn from the supply lines)"),
+        Variable::real("energy_mechanical_output", ENERGY_MECHANICAL_OUTPUT, Output, "J", "cumulative work done on the load"),
+        Variable::real("energy_balance_residual", ENERGY_BALANCE_RESIDUAL, Output, "J", "input less outputs, losses and stored energy: the numerics' error"),
+        Variable::real("lever_arm", LEVER_ARM, Parameter, "m/rad", "rod travel per radian of surface deflection").start(k.lever_arm_m).range(1e-3, LEVER_ARM_MAX_M),
+        Variable::real("neutral_rod_position", NEUTRAL_ROD_POSITION, Parameter, "m", "rod position at zero deflection").start(k.neutral_position_m).range(0.0, 1.0),
+        Variable::real("deflection_min", DEFLECTION_MIN, Parameter, "rad", "lower surface limit").start(k.min_deflection_rad).display("deg").range(-COMMAND_LIMIT_RAD, COMMAND_LIMIT_RAD),
+        Variable::real("deflection_max", DEFLECTION_MAX, Parameter, "rad", "upper surface limit").start(k.max_deflection_rad).display("deg").range(-COMMAND_LIMIT_RAD, COMMAND_LIMIT_RAD),
+    ]
+}
+
+/// Parameter values by value reference (Integer parameters held as their f64 value).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    values: Vec<(u32, f64)>,
+}
+
+impl Parameters {
+    fn from_starts(vars: &[Variable]) -> Self {
+        Parameters {
+            values: vars
+                .iter()
+                .filter(|v| v.causality == Parameter)
+                .map(|v| (v.value_reference, v.start.unwrap_or(0.0)))
+                .collect(),
+        }
+    }
+
+    /// The value of parameter `vr` (0 for a reference that is not a parameter).
+    pub fn get(&self, vr: u32) -> f64 {
+        self.values
+            .iter()
+            .find(|(r, _)| *r == vr)
+            .map(|(_, v)| *v)
+            .unwrap_or(0.0)
+    }
+
+    pub fn int(&self, vr: u32) -> i32 {
+        self.get(vr) as i32
+    }
+
+    fn set(&mut self, vr: u32, value: f64) -> bool {
+        match self.values.iter_mut().find(|(r, _)| *r == vr) {
+            Some(slot) => {
+                slot.1 = value;
+                true
+            }
+            None => false,
+        }
+    }
+
+    pub fn kinematics(&self) -> SurfaceKinematics {
+        SurfaceKinematics {
+            lever_arm_m: self.get(vr::LEVER_ARM),
+            neutral_position_m: self.get(vr::NEUTRAL_ROD_POSITION),
+            min_deflection_rad: self.get(vr::DEFLECTION_MIN),
+            max_deflection_rad: self.get(vr::DEFLECTION_MAX),
+        }
+    }
+}
+
+/// What an architecture adds to the common interface. Its data is loaded once per instance
+/// from the FMU's resources; its parameters' start values come from its configuration file.
+pub trait ActuatorModel: Send + Sized + 'static {
+    type Actuator: SurfaceActuator + Clone;
+    /// what of the actuator changes in time (its saved state)
+    type State: Serialize + DeserializeOwned;
+
+    fn info() -> &'static ModelInfo;
+    fn load(resources: &Path) -> Result<Self, String>;
+    /// The configuration's lever arm, neutral position and limits (common parameters' starts).
+    fn kinematics(&self) -> SurfaceKinematics;
+    /// The model's own variables (value references as in the module documentation).
+    fn own_variables(&self) -> Vec<Variable>;
+    /// Rod stroke, m (the surface limits must fit in it).
+    fn stroke_m(&self) -> f64;
+    /// The largest rod force the actuator can ever resist, N (its relief setting times area).
+    fn max_rod_force_n(&self) -> f64;
+    /// An actuator at rest at rod position `x0_m`, in equilibrium with the rod force `f0_n`.
+    fn build(&self, p: &Parameters, x0_m: f64, f0_n: f64) -> Result<Self::Actuator, String>;
+    /// The model's own outputs (None: not an output of this model).
+    fn real_output(a: &Self::Actuator, vr: u32) -> Option<f64>;
+    fn integer_output(_a: &Self::Actuator, _vr: u32) -> Option<i32> {
+        None
+    }
+    fn boolean_output(_a: &Self::Actuator, _vr: u32) -> Option<bool> {
+        None
+    }
+    fn save(a: &Self::Actuator) -> Self::State;
+    /// Puts a saved state into an actuator built from the same parameters; refuses one that
+    /// does not fit it.
+    fn restore(a: &mut Self::Actuator, s: Self::State) -> Result<(), String>;
+}
+
+/// Saved FMU state of a [`SurfaceFmu`].
+#[derive(Serialize, Deserialize)]
+struct Saved<S> {
+    parameters: Parameters,
+    inputs: [f64; 2],
+    initialized: bool,
+    actuator: Option<S>,
+}
+
+/// Any [`ActuatorModel`] as an FMU with the common surface-actuator interface.
+pub struct SurfaceFmu<A: ActuatorModel> {
+    model: A,
+    variables: Vec<Variable>,
+    defaults: Parameters,
+    pub parameters: Parameters,
+    deflection_command_rad: f64,
+    hinge_moment_nm: f64,
+    actuator: Option<A::Actuator>,
+    initialized: bool,
+}
+
+impl<A: ActuatorModel> SurfaceFmu<A> {
+    pub fn load(resources: &Path) -> Result<Self, String> {
+        let model = A::load(resources)?;
+        let hinge_limit = model.max_rod_force_n() * LEVER_ARM_MAX_M;
+        let mut variables = common_variables(&model.kinematics(), hinge_limit);
+        variables.extend(model.own_variables());
+        let defaults = Parameters::from_starts(&variables);
+        Ok(SurfaceFmu {
+            model,
+            variables,
+            parameters: defaults.clone(),
+            defaults,
+            deflection_command_rad: 0.0,
+            hinge_moment_nm: 0.0,
+            actuator: None,
+            initialized: false,
+        })
+    }
+
+    /// As a boxed FMU model (the registry's constructor).
+    pub fn boxed(resources: &Path) -> Result<Box<dyn FmuModel>, String> {
+        Ok(Box::new(Self::load(resources)?))
+    }
+
+    pub fn model(&self) -> &A {
+        &self.model
+    }
+
+    fn build(&self) -> Result<A::Actuator, String> {
+        let k = self.parameters.kinematics();
+        if k.min_deflection_rad >= k.max_deflection_rad {
+            return Err("deflection_min must be below deflection_max".into());
+        }
+        let (lo, hi) = (
+            k.neutral_position_m + k.lever_arm_m * k.min_deflection_rad,
+            k.neutral_position_m + k.lever_arm_m * k.max_deflection_rad,
+        );
+        let stroke = self.model.stroke_m();
+        if hi > stroke + 1e-12 || lo < -1e-12 {
+            return Err(format!(
+                "the surface limits need rod travel {lo:.4}…{hi:.4} m, outside the {stroke} m stroke"
+            ));
+        }
+        self.model.build(
+            &self.parameters,
+            k.rod_reference(0.0),
+            k.rod_force(self.hinge_moment_nm),
+        )
+    }
+
+    /// The actuator, built from the present parameters while not yet initialised (outputs
+    /// during initialisation mode come from it).
+    fn actuator(&mut self) -> Option<&A::Actuator> {
+        if self.actuator.is_none() || !self.initialized {
+            self.actuator = self.build().ok();
+        }
+        self.actuator.as_ref()
+    }
+
+    fn input(&self) -> RodInput {
+        let k = self.parameters.kinematics();
+        RodInput {
+            position_reference_m: k.rod_reference(self.deflection_command_rad),
+            external_force_n: k.rod_force(self.hinge_moment_nm),
+            load_stiffness_n_m: 0.0,
+        }
+    }
+
+    fn variable(&self, vr: u32, t: VarType) -> Option<&Variable> {
+        self.variables
+            .iter()
+            .find(|v| v.value_reference == vr && v.var_type == t)
+    }
+
+    /// Checks the declared range; the command is then clamped to the surface limits and the
+    /// hinge moment to what the present lever arm lets the actuator resist is refused beyond.
+    fn set_value(&mut self, vr: u32, t: VarType, v: f64) -> SetOutcome {
+        let var = *self
+            .variable(vr, t)
+            .ok_or_else(|| format!("value reference {vr} cannot be set"))?;
+        if var.min.is_some_and(|m| v < m) || var.max.is_some_and(|m| v > m) {
+            return Err(format!(
+                "'{}' = {v} is outside its range [{}, {}]",
+                var.name,
+                var.min.unwrap_or(f64::NEG_INFINITY),
+                var.max.unwrap_or(f64::INFINITY)
+            ));
+        }
+        match vr {
+            vr::DEFLECTION_COMMAND => {
+                let k = self.parameters.kinematics();
+                let clamped = v.clamp(k.min_deflection_rad, k.max_deflection_rad);
+                self.deflection_command_rad = clamped;
+                if clamped != v {
+                    return Ok(Some(format!(
+                        "deflection_command {v} rad is beyond the surface travel [{}, {}] rad: clamped to {clamped}",
+                        k.min_deflection_rad, k.max_deflection_rad
+                    )));
+                }
+            }
+            vr::HINGE_MOMENT => {
+                let limit = self.model.max_rod_force_n() * self.parameters.get(vr::LEVER_ARM);
+                if v.abs() > limit {
+                    return Err(format!(
+                        "hinge_moment {v} N·m is beyond what the actuator can resist at this lever arm ({limit:.1} N·m)"
+                    ));
+                }
+                self.hinge_moment_nm = v;
+            }
+            _ if var.causality == Parameter => {
+                self.parameters.set(vr, v);
+            }
+            _ => return Err(format!("'{}' cannot be set", var.name)),
+        }
+        Ok(None)
+    }
+}
+
+impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
+    fn info(&self) -> &'static ModelInfo {
+        A::info()
+    }
+
+    fn variables(&self) -> &[Variable] {
+        &self.variables
+    }
+
+    fn reset(&mut self) {
+        self.parameters = self.defaults.clone();
+        self.deflection_command_rad = 0.0;
+        self.hinge_moment_nm = 0.0;
+        self.actuator = None;
+        self.initialized = false;
+    }
+
+    fn get_real(&mut self, r: u32) -> f64 {
+        match r {
+            vr::DEFLECTION_COMMAND => return self.deflection_command_rad,
+            vr::HINGE_MOMENT => return self.hinge_moment_nm,
+            _ => {}
+        }
+        if let Some(v) = self.variable(r, VarType::Real) {
+            if v.causality == Parameter {
+                return self.parameters.get(r);
+            }
+        }
+        let k = self.parameters.kinematics();
+        let Some(a) = self.actuator() else {
+            return f64::NAN;
+        };
+        let e = a.energies();
+        match r {
+            vr::DEFLECTION => k.deflection(a.rod_position_m()),
+            vr::DEFLECTION_RATE => a.rod_velocity_m_s() / k.lever_arm_m,
+            vr::ROD_POSITION => a.rod_position_m(),
+            vr::ROD_VELOCITY => a.rod_velocity_m_s(),
+            vr::ELECTRICAL_POWER => a.electrical_power_w(),
+            vr::ENERGY_ELECTRICAL => e.electrical_j,
+            vr::ENERGY_HYDRAULIC_INPUT => e.hydraulic_input_j,
+            vr::ENERGY_MECHANICAL_OUTPUT => e.mechanical_output_j,
+            vr::ENERGY_BALANCE_RESIDUAL => e.balance_residual_j,
+            _ => A::real_output(a, r).unwrap_or(f64::NAN),
+        }
+    }
+
+    fn get_integer(&mut self, r: u32) -> i32 {
+        if let Some(v) = self.variable(r, VarType::Integer) {
+            if v.causality == Parameter {
+                return self.parameters.int(r);
+            }
+        }
+        self.actuator()
+            .and_then(|a| A::integer_output(a, r))
+            .unwrap_or(0)
+    }
+
+    fn get_boolean(&mut self, r: u32) -> bool {
+        self.actuator()
+            .and_then(|a| A::boolean_output(a, r))
+            .unwrap_or(false)
+    }
+
+    fn set_real(&mut self, r: u32, v: f64) -> SetOutcome {
+        self.set_value(r, VarType::Real, v)
+    }
+
+    fn set_integer(&mut self, r: u32, v: i32) -> SetOutcome {
+        self.set_value(r, VarType::Integer, v as f64)
+    }
+
+    fn set_boolean(&mut self, r: u32, _v: bool) -> SetOutcome {
+        Err(format!("value reference {r} cannot be set"))
+    }
+
+    fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
+        let mut a = self.build()?;
+        a.set_time_s(start_time_s);
+        self.actuator = Some(a);
+        self.initialized = true;
+        Ok(())
+    }
+
+    /// Steps the actuator; a step that fails, or after which any Real output is not finite, is
+    /// discarded (the instance reports fmi2Discard and keeps the state it reached).
+    fn do_step(&mut self, h: f64) -> Result<(), String> {
+        let input = self.input();
+        let a = self.actuator.as_mut().ok_or("not initialised")?;
+        a.advance(h, &input)?;
+        let t = a.time_s();
+        let outputs: Vec<(u32, &'static str)> = self
+            .variables
+            .iter()
+            .filter(|v| v.causality == Output && v.var_type == VarType::Real)
+            .map(|v| (v.value_reference, v.name))
+            .collect();
+        for (r, name) in outputs {
+            let value = self.get_real(r);
+            if !value.is_finite() {
+                return Err(format!("output '{name}' is {value} at t = {t} s"));
+            }
+        }
+        Ok(())
+    }
+
+    fn time_s(&self) -> f64 {
+        self.actuator.as_ref().map(|a| a.time_s()).unwrap_or(0.0)
+    }
+
+    fn save_state(&self) -> Result<Vec<u8>, String> {
+        let saved = Saved {
+            parameters: self.parameters.clone(),
+            inputs: [self.deflection_command_rad, self.hinge_moment_nm],
+            initialized: self.initialized,
+            actuator: if self.initialized {
+                self.actuator.as_ref().map(A::save)
+            } else {
+                None
+            },
+        };
+        serde_json::to_vec(&saved).map_err(|e| e.to_string())
+    }
+
+    /// All or nothing: a state that does not parse or fit leaves the instance as it was.
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let saved: Saved<A::State> =
+            serde_json::from_slice(bytes).map_err(|e| format!("corrupt state: {e}"))?;
+        let same_parameters = saved.parameters.values.len() == self.defaults.values.len()
+            && saved
+                .parameters
+                .values
+                .iter()
+                .zip(&self.defaults.values)
+                .all(|(a, b)| a.0 == b.0 && a.1.is_finite());
+        if !same_parameters || !saved.inputs.iter().all(|v| v.is_finite()) {
+            return Err("corrupt state: parameters or inputs".into());
+        }
+        for &(r, v) in &saved.parameters.values {
+            let var = self.variables.iter().find(|x| x.value_reference == r);
+            if var.is_some_and(|x| x.min.is_some_and(|m| v < m) || x.max.is_some_and(|m| v > m)) {
+                return Err(format!("corrupt state: parameter {r} = {v} is out of range"));
+            }
+        }
+        if saved.initialized != saved.actuator.is_some() {
+            return Err("corrupt state: initialised without an actuator state".into());
+        }
+        let before = (
+            std::mem::replace(&mut self.parameters, saved.parameters),
+            std::mem::replace(&mut self.deflection_command_rad, saved.inputs[0]),
+            std::mem::replace(&mut self.hinge_moment_nm, saved.inputs[1]),
+        );
+        let actuator = match saved.actuator {
+            Some(state) => self.build().and_then(|mut a| {
+                A::restore(&mut a, state)?;
+                Ok(Some(a))
+            }),
+            None => Ok(None),
+        };
+        match actuator {
+            Ok(a) => {
+                self.actuator = a;
+                self.initialized = saved.initialized;
+                Ok(())
+            }
+            Err(e) => {
+                (
+                    self.parameters,
+                    self.deflection_command_rad,
+                    self.hinge_moment_nm,
+                ) = before;
+                Err(e)
+            }
+        }
+    }
+}

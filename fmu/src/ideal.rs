@@ -1,0 +1,163 @@
+//! ADMIRE's built-in actuator at the rod: a computation delay, a rate limit, then a first-order
+//! response (SPEC §7: 20 ms, elevons 150°/s, 20 rad/s). The position limits are the surface's
+//! (the FMU layer clamps the command). Lossless: the energy it takes equals the work it does on
+//! the load, so it measures the duty, not an architecture.
+
+use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator};
+use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IdealParams {
+    /// first-order bandwidth, rad/s
+    pub bandwidth_rad_s: f64,
+    /// computation delay in front, s
+    pub delay_s: f64,
+    /// rod rate limit, m/s (the surface's rate limit times the lever arm)
+    pub rate_limit_m_s: f64,
+    /// internal step, s
+    pub step_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct IdealState {
+    pub time_s: f64,
+    pub position_m: f64,
+    pub velocity_m_s: f64,
+    /// rod position references with the time from which each held, oldest first
+    pub history: VecDeque<(f64, f64)>,
+    pub mechanical_output_j: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct IdealActuator {
+    pub params: IdealParams,
+    pub state: IdealState,
+}
+
+impl IdealActuator {
+    pub fn new(params: IdealParams, initial_position_m: f64) -> Self {
+        IdealActuator {
+            params,
+            state: IdealState {
+                time_s: 0.0,
+                position_m: initial_position_m,
+                velocity_m_s: 0.0,
+                // the initial position held since long before (f64::MIN: JSON has no infinity)
+                history: VecDeque::from([(f64::MIN, initial_position_m)]),
+                mechanical_output_j: 0.0,
+            },
+        }
+    }
+
+    /// The reference as it was `delay_s` ago (held piecewise constant, as a sampled command).
+    fn delayed_reference(&self, t: f64) -> f64 {
+        let since = t - self.params.delay_s;
+        self.state
+            .history
+            .iter()
+            .rev()
+            .find(|(t0, _)| *t0 <= since + 1e-12)
+            .map(|(_, x)| *x)
+            .unwrap_or(self.state.position_m)
+    }
+
+    fn internal_step(&mut self, dt: f64, input: &RodInput) {
+        let p = self.params;
+        let target = self.delayed_reference(self.state.time_s);
+        let s = &mut self.state;
+        // exact first-order step, its rate then limited
+        let next = target + (s.position_m - target) * (-p.bandwidth_rad_s * dt).exp();
+        let max_change = p.rate_limit_m_s * dt;
+        let change = (next - s.position_m).clamp(-max_change, max_change);
+        let v = change / dt;
+        let x_mid = s.position_m + 0.5 * change;
+        let force = input.external_force_n + input.load_stiffness_n_m * x_mid;
+        s.mechanical_output_j += force * change;
+        s.position_m += change;
+        s.velocity_m_s = v;
+        s.time_s += dt;
+    }
+}
+
+impl SurfaceActuator for IdealActuator {
+    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
+        let t0 = self.state.time_s;
+        self.state
+            .history
+            .push_back((t0, input.position_reference_m));
+        // keep only what the delay still needs: the newest entry at or before t0 − delay
+        let since = t0 - self.params.delay_s;
+        while self.state.history.len() > 1 && self.state.history[1].0 <= since + 1e-12 {
+            self.state.history.pop_front();
+        }
+        let h = self.params.step_s;
+        let n = (dt / h).ceil().max(1.0) as usize;
+        let sub = dt / n as f64;
+        for _ in 0..n {
+            self.internal_step(sub, input);
+        }
+        self.state.time_s = t0 + dt;
+        Ok(())
+    }
+    fn time_s(&self) -> f64 {
+        self.state.time_s
+    }
+    fn set_time_s(&mut self, t: f64) {
+        self.state.time_s = t;
+    }
+    fn rod_position_m(&self) -> f64 {
+        self.state.position_m
+    }
+    fn rod_velocity_m_s(&self) -> f64 {
+        self.state.velocity_m_s
+    }
+    fn electrical_power_w(&self) -> f64 {
+        0.0
+    }
+    /// Lossless: electrical and hydraulic input are the work on the load.
+    fn energies(&self) -> ActuatorEnergies {
+        let w = self.state.mechanical_output_j;
+        ActuatorEnergies {
+            electrical_j: w,
+            hydraulic_input_j: w,
+            mechanical_output_j: w,
+            balance_residual_j: 0.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A step of the reference: nothing for the delay, then 5 % of the step is reached at
+    /// delay + ln(20)/bandwidth (0.170 s for ADMIRE's 20 ms and 20 rad/s, SPEC §6).
+    #[test]
+    fn step_response_time_is_delay_plus_three_time_constants() {
+        let p = IdealParams {
+            bandwidth_rad_s: 20.0,
+            delay_s: 0.02,
+            rate_limit_m_s: 10.0,
+            step_s: 1e-4,
+        };
+        let mut a = IdealActuator::new(p, 0.0);
+        let input = RodInput {
+            position_reference_m: 0.01,
+            ..Default::default()
+        };
+        let mut t_in = None;
+        for k in 0..400 {
+            a.advance(1e-3, &input).unwrap();
+            if k < 19 {
+                assert_eq!(a.state.position_m, 0.0, "moved during the delay at step {k}");
+            }
+            if t_in.is_none() && (a.state.position_m - 0.01).abs() <= 0.05 * 0.01 {
+                t_in = Some(a.state.time_s);
+            }
+        }
+        let t = t_in.unwrap();
+        assert!((t - (0.02 + 20f64.ln() / 20.0)).abs() < 1.5e-3, "{t}");
+    }
+}
