@@ -151,7 +151,10 @@ mod tests {
         for k in 0..400 {
             a.advance(1e-3, &input).unwrap();
             if k < 19 {
-                assert_eq!(a.state.position_m, 0.0, "moved during the delay at step {k}");
+                assert_eq!(
+                    a.state.position_m, 0.0,
+                    "moved during the delay at step {k}"
+                );
             }
             if t_in.is_none() && (a.state.position_m - 0.01).abs() <= 0.05 * 0.01 {
                 t_in = Some(a.state.time_s);

@@ -6,6 +6,7 @@
 
 pub mod bench;
 pub mod fmu_elevons;
+pub mod fuzz;
 pub mod package;
 pub mod plots;
 pub mod pumps;

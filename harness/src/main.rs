@@ -1,6 +1,6 @@
 //! `vsdeha`: run bench scenarios, regenerate pump curves and maps, package the FMUs.
 
-use vsdeha_harness::{bench, default_resources, package, pumps, roll_turn, timing};
+use vsdeha_harness::{bench, default_resources, fuzz, package, pumps, roll_turn, timing};
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -32,6 +32,8 @@ enum Command {
     ModelDescription(ModelDescriptionArgs),
     /// Fly the ADMIRE-like roll-turn with each elevon actuator and compare them
     RollTurn(roll_turn::RollTurnArgs),
+    /// Random legal and illegal call sequences through the C ABI of every FMU
+    Fuzz(fuzz::FuzzArgs),
     /// Measure the speed figures (bench with the dq motor, FMI overhead, aircraft)
     Timing(timing::TimingArgs),
 }
@@ -52,9 +54,15 @@ fn main() -> ExitCode {
         Command::Package(a) => package::run(&resources, a),
         Command::RollTurn(a) => roll_turn::run(&resources, a).map(|_| ()),
         Command::Timing(a) => timing::run(&resources, a),
+        Command::Fuzz(a) => fuzz::run(&resources, a),
         Command::ModelDescription(a) => package::kind(&a.model)
             .and_then(|k| package::model_from(k, &resources))
-            .map(|m| print!("{}", vsdeha::fmi::model_description::model_description(m.as_ref()))),
+            .map(|m| {
+                print!(
+                    "{}",
+                    vsdeha::fmi::model_description::model_description(m.as_ref())
+                )
+            }),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -123,8 +123,7 @@ pub fn documentation_html(model: &dyn FmuModel) -> String {
 /// An instance of the model made from the repository's resources (for its model description,
 /// whose start values come from the model's configuration file there).
 pub fn model_from(kind: &ModelKind, resources: &Path) -> Result<Box<dyn FmuModel>, String> {
-    (kind.instantiate)(resources)
-        .map_err(|e| format!("{}: {e}", kind.info.model_identifier))
+    (kind.instantiate)(resources).map_err(|e| format!("{}: {e}", kind.info.model_identifier))
 }
 
 /// The actuator kind of this identifier, or an error listing them.
@@ -146,7 +145,12 @@ pub fn identifiers() -> Vec<&'static str> {
 }
 
 /// Writes `out/<identifier>.fmu` for the model `kind` with the library `lib`; returns its path.
-fn write_fmu(kind: &ModelKind, resources: &Path, out: &Path, lib_bytes: &[u8]) -> Result<PathBuf, String> {
+fn write_fmu(
+    kind: &ModelKind,
+    resources: &Path,
+    out: &Path,
+    lib_bytes: &[u8],
+) -> Result<PathBuf, String> {
     let id = kind.info.model_identifier;
     let model = model_from(kind, resources)?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -159,7 +163,10 @@ fn write_fmu(kind: &ModelKind, resources: &Path, out: &Path, lib_bytes: &[u8]) -
         zip.start_file(name, opts).map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())
     };
-    add("modelDescription.xml", model_description(model.as_ref()).as_bytes())?;
+    add(
+        "modelDescription.xml",
+        model_description(model.as_ref()).as_bytes(),
+    )?;
     add(
         &format!(
             "binaries/{}/{id}{}",

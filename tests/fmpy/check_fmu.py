@@ -1,6 +1,7 @@
-"""fmpy on vsdeha.fmu: validation, then a simulation with an input table.
+"""fmpy on an actuator FMU of the family: validation, then a simulation with an input table
+through the common surface-actuator interface.
 
-Usage: python check_fmu.py path/to/vsdeha.fmu   (exit status 0 when every check passes)
+Usage: python check_fmu.py path/to/NAME.fmu   (exit status 0 when every check passes)
 """
 import sys
 
@@ -32,7 +33,8 @@ result = simulate_fmu(
     step_size=1e-3,
     output_interval=1e-3,
     input=signals,
-    output=["deflection", "pump_speed", "energy_electrical", "active_units", "locker"],
+    output=["deflection", "electrical_power", "energy_electrical", "energy_hydraulic_input",
+            "energy_mechanical_output", "energy_balance_residual"],
 )
 if abs(result["time"][-1] - 2.5) > 1e-6:
     print("simulation stopped early at", result["time"][-1])
@@ -57,7 +59,12 @@ for name, (got, want) in checks.items():
     ok &= good
     print(f"{name}: {got:.2f} deg (command {want} deg) {'ok' if good else 'FAILED'}")
 energy = result["energy_electrical"][-1]
-print(f"electrical energy {energy:.1f} J, units used: {sorted(set(result['active_units']))}")
-if not energy > 0:
+print(f"electrical energy {energy:.1f} J, hydraulic input {result['energy_hydraulic_input'][-1]:.1f} J")
+finite = all(np.all(np.isfinite(result[n])) for n in result.dtype.names)
+if not finite:
+    print("an output is not finite")
+    ok = False
+if energy == 0.0:
+    print("no energy booked")
     ok = False
 sys.exit(0 if ok else 1)

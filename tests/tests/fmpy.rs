@@ -1,4 +1,4 @@
-//! fmpy, the reference Python importer, on the packaged FMU: `fmpy validate` finds no
+//! fmpy, the reference Python importer, on every packaged FMU: `fmpy validate` finds no
 //! problem, and simulate_fmu with deflection steps and a hinge-moment profile runs to the end
 //! with the deflection following the command. The Python side is tests/fmpy/check_fmu.py.
 
@@ -20,20 +20,22 @@ fn python() -> PathBuf {
 }
 
 #[test]
-fn fmpy_validates_and_simulates_the_fmu() {
+fn fmpy_validates_and_simulates_every_fmu() {
     let script = vsdeha_tests::resources()
         .join("..")
         .join("tests/fmpy/check_fmu.py");
-    let out = Command::new(python())
-        .arg(&script)
-        .arg(vsdeha_tests::packaged_fmu())
-        .output()
-        .expect("python runs");
-    let text = format!(
-        "{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(out.status.success(), "fmpy check failed:\n{text}");
-    assert!(text.contains("fmpy validate: no problems"), "{text}");
+    for (id, fmu) in vsdeha_tests::packaged_fmus() {
+        let out = Command::new(python())
+            .arg(&script)
+            .arg(&fmu)
+            .output()
+            .expect("python runs");
+        let text = format!(
+            "{}\n{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(out.status.success(), "fmpy check of {id} failed:\n{text}");
+        assert!(text.contains("fmpy validate: no problems"), "{id}: {text}");
+    }
 }

@@ -24,8 +24,11 @@ fn run(inst: &mut InstanceCS, t0: f64, n: usize, command: f64, hinge: f64) -> Ve
     (0..n)
         .map(|k| {
             let t = t0 + k as f64 * 1e-3;
-            inst.set_real(&[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT], &[command, hinge])
-                .unwrap();
+            inst.set_real(
+                &[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT],
+                &[command, hinge],
+            )
+            .unwrap();
             inst.do_step(t, 1e-3, true).unwrap();
             let mut d = [0.0];
             inst.get_real(&[vr::DEFLECTION], &mut d).unwrap();
@@ -92,7 +95,12 @@ fn the_ideal_fmu_responds_as_admires_actuator() {
     start(&mut i);
     let step = (-4.6f64).to_radians();
     let d = run(&mut i, 0.0, 500, step, 0.0);
-    let t = d.iter().position(|x| (x - step).abs() <= 0.05 * step.abs()).unwrap() as f64 * 1e-3 + 1e-3;
+    let t = d
+        .iter()
+        .position(|x| (x - step).abs() <= 0.05 * step.abs())
+        .unwrap() as f64
+        * 1e-3
+        + 1e-3;
     assert!((t - 0.170).abs() <= 0.002, "{t} s");
 }
 

@@ -64,7 +64,11 @@ fn xml_parses_and_matches_the_variable_table() {
             .collect();
         refs.sort();
         refs.dedup();
-        assert_eq!(refs.len(), m.variables().len(), "{id}: value references are unique");
+        assert_eq!(
+            refs.len(),
+            m.variables().len(),
+            "{id}: value references are unique"
+        );
     }
 }
 

@@ -91,10 +91,43 @@ impl ActuatorModel for IdealModel {
     fn own_variables(&self) -> Vec<Variable> {
         let c = &self.config;
         vec![
-            Variable::real("bandwidth", vr::BANDWIDTH, Parameter, "1/s", "first-order bandwidth (ADMIRE: 20 rad/s)").start(c.bandwidth_rad_s).range(0.1, 1000.0),
-            Variable::real("delay", vr::DELAY, Parameter, "s", "computation delay in front (ADMIRE: 0.02 s)").start(c.delay_s).range(0.0, 1.0),
-            Variable::real("rate_limit", vr::RATE_LIMIT, Parameter, "rad/s", "surface rate limit (elevons: 150 deg/s)").start(c.rate_limit_rad_s).display("deg/s").range(1e-3, 100.0),
-            Variable::real("internal_step", vr::INTERNAL_STEP, Parameter, "s", "internal step").start(c.step_s).range(1.0e-6, 1.0e-2),
+            Variable::real(
+                "bandwidth",
+                vr::BANDWIDTH,
+                Parameter,
+                "1/s",
+                "first-order bandwidth (ADMIRE: 20 rad/s)",
+            )
+            .start(c.bandwidth_rad_s)
+            .range(0.1, 1000.0),
+            Variable::real(
+                "delay",
+                vr::DELAY,
+                Parameter,
+                "s",
+                "computation delay in front (ADMIRE: 0.02 s)",
+            )
+            .start(c.delay_s)
+            .range(0.0, 1.0),
+            Variable::real(
+                "rate_limit",
+                vr::RATE_LIMIT,
+                Parameter,
+                "rad/s",
+                "surface rate limit (elevons: 150 deg/s)",
+            )
+            .start(c.rate_limit_rad_s)
+            .display("deg/s")
+            .range(1e-3, 100.0),
+            Variable::real(
+                "internal_step",
+                vr::INTERNAL_STEP,
+                Parameter,
+                "s",
+                "internal step",
+            )
+            .start(c.step_s)
+            .range(1.0e-6, 1.0e-2),
         ]
     }
 

@@ -109,7 +109,13 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
-        let known: Vec<&str> = self.model.info().log_categories.iter().map(|c| c.0).collect();
+        let known: Vec<&str> = self
+            .model
+            .info()
+            .log_categories
+            .iter()
+            .map(|c| c.0)
+            .collect();
         for c in categories {
             if !known.contains(&c.as_str()) {
                 return self.error(format!("fmi2SetDebugLogging: unknown log category '{c}'"));

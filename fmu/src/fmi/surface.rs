@@ -80,7 +80,10 @@ pub const UNITS: &[UnitDef] = &[
 /// The log categories every actuator FMU offers.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logEvents", "instance life cycle"),
-    ("logStatusWarning", "warnings (values clamped into their range)"),
+    (
+        "logStatusWarning",
+        "warnings (values clamped into their range)",
+    ),
     ("logStatusDiscard", "steps the model could not complete"),
     ("logStatusError", "refused calls and bad values"),
     ("logCalls", "every call into the FMU"),
@@ -472,7 +475,9 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
         for &(r, v) in &saved.parameters.values {
             let var = self.variables.iter().find(|x| x.value_reference == r);
             if var.is_some_and(|x| x.min.is_some_and(|m| v < m) || x.max.is_some_and(|m| v > m)) {
-                return Err(format!("corrupt state: parameter {r} = {v} is out of range"));
+                return Err(format!(
+                    "corrupt state: parameter {r} = {v} is out of range"
+                ));
             }
         }
         if saved.initialized != saved.actuator.is_some() {
