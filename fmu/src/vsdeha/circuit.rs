@@ -181,9 +181,9 @@ impl Vsdeha {
     }
 
     /// Implicit hydraulic–mechanical step at shaft speed `omega`, with its energy booked. A
-    /// Newton solve that does not converge is never accepted: the step is retried as two
-    /// halves, down to an eighth; failing that, the error names the time and the residual and
-    /// the state is left at the last accepted sub-step.
+    /// Newton solve whose updates do not fall below the tolerance is never accepted: the step is
+    /// retried as two halves (with more iterations), down to an eighth; failing that, the error
+    /// names the time and the residual, the state left at the last accepted sub-step.
     pub(super) fn hydraulic_step(
         &mut self,
         dt: f64,
@@ -191,7 +191,7 @@ impl Vsdeha {
         input: &RodInput,
         depth: u32,
     ) -> Result<(), String> {
-        match self.solve_hydraulics(dt, omega, input) {
+        match self.solve_hydraulics(dt, omega, input, depth > 0) {
             Ok(forces) => {
                 self.account(dt, omega, forces);
                 Ok(())
@@ -211,7 +211,14 @@ impl Vsdeha {
 
     /// One implicit solve; on success the state is moved to its end and the friction, load and
     /// end-stop forces returned; on failure the state is untouched and the residual returned.
-    fn solve_hydraulics(&mut self, dt: f64, omega: f64, input: &RodInput) -> Result<[f64; 3], f64> {
+    /// A `retry` gets more Newton iterations.
+    fn solve_hydraulics(
+        &mut self,
+        dt: f64,
+        omega: f64,
+        input: &RodInput,
+        retry: bool,
+    ) -> Result<[f64; 3], f64> {
         let n = self.n_units();
         let (i_s, i_e, i_r, i_v) = (n, n + 1, n + 2, n + 3);
         let nu = n + 4;
@@ -288,7 +295,18 @@ impl Vsdeha {
             asm.jacobian[(i_v, i_e)] = -cyl.area_extend_m2;
             asm.jacobian[(i_v, i_r)] = cyl.area_retract_m2;
         };
-        let solution = network::solve(nu, old, &unit_scale, &eq_scale, &tolerance, 20, assemble);
+        // a retried sub-step gets more iterations: the damped Newton converges slowly where a
+        // valve or a check valve sits at its switching point
+        let max_iterations = if retry { 80 } else { 20 };
+        let solution = network::solve(
+            nu,
+            old,
+            &unit_scale,
+            &eq_scale,
+            &tolerance,
+            max_iterations,
+            assemble,
+        );
         if !solution.converged || !solution.y.iter().all(|v| v.is_finite()) {
             return Err(solution.residual_norm);
         }
