@@ -2,7 +2,7 @@
 //! reference), through the harness, as `vsdeha roll-turn` runs it.
 
 use vsdeha_harness::roll_turn::{run, RollTurnArgs};
-use vsdeha_tests::{packaged_fmu, resources};
+use vsdeha_tests::{packaged, packaged_fmu, resources};
 
 #[test]
 fn roll_turn_completes_with_the_vsdeha_fmu_on_the_elevons() {
@@ -10,7 +10,11 @@ fn roll_turn_completes_with_the_vsdeha_fmu_on_the_elevons() {
     let fmu = packaged_fmu();
     let args = RollTurnArgs {
         scenario: resources().join("scenarios/roll-turn.toml"),
-        actuators: vec!["ideal".into(), fmu.display().to_string()],
+        // packaged paths, not names: a name would rebuild the FMU library inside the test run
+        actuators: vec![
+            packaged("ideal").display().to_string(),
+            fmu.display().to_string(),
+        ],
         out: out.clone(),
         step_ms: None,
     };
@@ -42,9 +46,11 @@ fn roll_turn_completes_with_the_vsdeha_fmu_on_the_elevons() {
         loe.energy_electrical_j.is_some_and(|e| e > 0.0),
         "the FMU reports its electrical energy"
     );
+    let ideal = &runs[0].surfaces["LOE"];
     assert!(
-        runs[0].surfaces["LOE"].energy_electrical_j.is_none(),
-        "the ideal actuator has no energy: null"
+        ideal.energy_electrical_j.is_some()
+            && ideal.energy_electrical_j == ideal.energy_hydraulic_j,
+        "the ideal actuator is lossless: its inputs are the work on the load"
     );
     for file in [
         "summary.json",

@@ -11,6 +11,10 @@ const RETURN_RET: usize = 3;
 const BRAKE_EXT: usize = 4;
 const BRAKE_RET: usize = 5;
 
+/// How many times a step that did not converge is halved (1/64 of the internal step: there
+/// the compressibility term dominates the Jacobian and smooths the valves' kinks).
+const MAX_RETRY_DEPTH: u32 = 6;
+
 /// Hydraulic pressures of one Newton iterate.
 #[derive(Debug, Clone, Copy)]
 struct Nodes<'a> {
@@ -182,7 +186,7 @@ impl Vsdeha {
 
     /// Implicit hydraulic–mechanical step at shaft speed `omega`, with its energy booked. A
     /// Newton solve whose updates do not fall below the tolerance is never accepted: the step is
-    /// retried as two halves (with more iterations), down to an eighth; failing that, the error
+    /// retried as two halves (with more iterations), down to 1/64; failing that, the error
     /// names the time and the residual, the state left at the last accepted sub-step.
     pub(super) fn hydraulic_step(
         &mut self,
@@ -196,7 +200,7 @@ impl Vsdeha {
                 self.account(dt, omega, forces);
                 Ok(())
             }
-            Err(_) if depth < 3 => {
+            Err(_) if depth < MAX_RETRY_DEPTH => {
                 self.state.newton_retries += 1;
                 self.hydraulic_step(0.5 * dt, omega, input, depth + 1)?;
                 self.hydraulic_step(0.5 * dt, omega, input, depth + 1)
