@@ -15,9 +15,9 @@ struct Refs {
     command: u32,
     hinge: u32,
     deflection: u32,
-    power: Option<u32>,
-    energy_electrical: Option<u32>,
-    energy_hydraulic: Option<u32>,
+    power: u32,
+    energy_electrical: u32,
+    energy_hydraulic: u32,
 }
 
 pub struct FmuElevons {
@@ -76,9 +76,9 @@ impl FmuElevons {
             command: need("deflection_command"),
             hinge: need("hinge_moment"),
             deflection: need("deflection"),
-            power: Some(need("electrical_power")),
-            energy_electrical: Some(need("energy_electrical")),
-            energy_hydraulic: Some(need("energy_hydraulic_input")),
+            power: need("electrical_power"),
+            energy_electrical: need("energy_electrical"),
+            energy_hydraulic: need("energy_hydraulic_input"),
         };
         let mut instances = Vec::new();
         for name in ["LOE", "LIE", "RIE", "ROE"] {
@@ -112,13 +112,14 @@ impl FmuElevons {
         Ok(s)
     }
 
-    fn get(&mut self, k: usize, vr: Option<u32>) -> Result<Option<f64>, String> {
-        let Some(vr) = vr else { return Ok(None) };
-        let mut v = [0.0];
+    /// Power and the two cumulative energies of elevon `k`, in one call.
+    fn read_energies(&mut self, k: usize) -> Result<[f64; 3], String> {
+        let r = self.refs;
+        let mut v = [0.0; 3];
         self.instances[k]
-            .get_real(&[vr], &mut v)
-            .map_err(|e| format!("get_real: {e:?}"))?;
-        Ok(Some(v[0]))
+            .get_real(&[r.power, r.energy_electrical, r.energy_hydraulic], &mut v)
+            .map_err(|e| format!("elevon {k}: get_real: {e:?}"))?;
+        Ok(v)
     }
 }
 
@@ -148,16 +149,12 @@ impl ElevonActuators for FmuElevons {
 
     /// Electrical power and energies since the pre-roll.
     fn energies(&mut self) -> Result<[ActuatorEnergy; 4], String> {
-        let r = self.refs;
         let mut e = [ActuatorEnergy::default(); 4];
         for k in 0..4 {
-            e[k].power_w = self.get(k, r.power)?;
-            e[k].electrical_j = self
-                .get(k, r.energy_electrical)?
-                .map(|v| v - self.baseline[k][0]);
-            e[k].hydraulic_j = self
-                .get(k, r.energy_hydraulic)?
-                .map(|v| v - self.baseline[k][1]);
+            let [power, electrical, hydraulic] = self.read_energies(k)?;
+            e[k].power_w = Some(power);
+            e[k].electrical_j = Some(electrical - self.baseline[k][0]);
+            e[k].hydraulic_j = Some(hydraulic - self.baseline[k][1]);
         }
         Ok(e)
     }

@@ -115,6 +115,18 @@ unsafe fn with(c: fmi2Component, f: impl FnOnce(&mut Instance) -> fmi2Status) ->
     }
 }
 
+/// [`with`] for the status getters, which are allowed only once the slave has stepped.
+unsafe fn with_status_call(
+    c: fmi2Component,
+    call: &str,
+    f: impl FnOnce(&mut Instance) -> fmi2Status,
+) -> fmi2Status {
+    with(c, |i| match i.check_status_call(call) {
+        Ok(()) => f(i),
+        Err(s) => status(s),
+    })
+}
+
 unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
@@ -576,10 +588,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Status,
 ) -> fmi2Status {
-    with(c, |i| {
-        if let Err(s) = i.check_status_call("fmi2GetStatus") {
-            return status(s);
-        }
+    with_status_call(c, "fmi2GetStatus", |i| {
         i.log(
             Status::Discard,
             "logStatusDiscard",
@@ -595,10 +604,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with(c, |i| {
-        if let Err(s) = i.check_status_call("fmi2GetRealStatus") {
-            return status(s);
-        }
+    with_status_call(c, "fmi2GetRealStatus", |i| {
         if kind == FMI2_LAST_SUCCESSFUL_TIME && !value.is_null() {
             *value = i.last_successful_time();
             return status(Status::Ok);
@@ -618,10 +624,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with(c, |i| {
-        if let Err(s) = i.check_status_call("fmi2GetIntegerStatus") {
-            return status(s);
-        }
+    with_status_call(c, "fmi2GetIntegerStatus", |i| {
         i.log(
             Status::Discard,
             "logStatusDiscard",
@@ -637,10 +640,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with(c, |i| {
-        if let Err(s) = i.check_status_call("fmi2GetBooleanStatus") {
-            return status(s);
-        }
+    with_status_call(c, "fmi2GetBooleanStatus", |i| {
         if kind == FMI2_TERMINATED && !value.is_null() {
             *value = 0;
             return status(Status::Ok);
@@ -660,10 +660,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    with(c, |i| {
-        if let Err(s) = i.check_status_call("fmi2GetStringStatus") {
-            return status(s);
-        }
+    with_status_call(c, "fmi2GetStringStatus", |i| {
         i.log(
             Status::Discard,
             "logStatusDiscard",

@@ -17,17 +17,11 @@ pub mod vr {
     pub const INTERNAL_STEP: u32 = 307;
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "ideal",
-    model_name: "ideal",
-    guid: "{b0d2c7e1-5a43-4f8e-9c61-2e7f3a9d4b10}",
-    description: "ADMIRE's built-in control-surface actuator: computation delay, rate limit, first-order response; lossless",
-    default_start_s: 0.0,
-    default_stop_s: 3.0,
-    default_step_s: 1.0e-3,
-    log_categories: surface::LOG_CATEGORIES,
-    units: surface::UNITS,
-};
+pub static INFO: ModelInfo = surface::actuator_info(
+    "ideal",
+    "{b0d2c7e1-5a43-4f8e-9c61-2e7f3a9d4b10}",
+    "ADMIRE's built-in control-surface actuator: computation delay, rate limit, first-order response; lossless",
+);
 
 pub const CONFIG_FILE: &str = "ideal/admire.toml";
 pub const RESOURCES: &[&str] = &[CONFIG_FILE];

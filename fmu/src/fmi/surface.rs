@@ -89,6 +89,26 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logCalls", "every call into the FMU"),
 ];
 
+/// The model-description facts every actuator FMU shares: its identity and description, the
+/// common units and log categories, and a default experiment of 3 s at 1 ms.
+pub const fn actuator_info(
+    identifier: &'static str,
+    guid: &'static str,
+    description: &'static str,
+) -> ModelInfo {
+    ModelInfo {
+        model_identifier: identifier,
+        model_name: identifier,
+        guid,
+        description,
+        default_start_s: 0.0,
+        default_stop_s: 3.0,
+        default_step_s: 1.0e-3,
+        log_categories: LOG_CATEGORIES,
+        units: UNITS,
+    }
+}
+
 /// The common variables; `hinge_limit_nm` is the declared range of `hinge_moment` and the
 /// kinematics give the parameters' start values.
 fn common_variables(k: &SurfaceKinematics, hinge_limit_nm: f64) -> Vec<Variable> {
@@ -208,6 +228,8 @@ struct Saved<S> {
 pub struct SurfaceFmu<A: ActuatorModel> {
     model: A,
     variables: Vec<Variable>,
+    /// the Real outputs, checked finite after every step
+    real_outputs: Vec<(u32, &'static str)>,
     defaults: Parameters,
     pub parameters: Parameters,
     deflection_command_rad: f64,
@@ -223,9 +245,15 @@ impl<A: ActuatorModel> SurfaceFmu<A> {
         let mut variables = common_variables(&model.kinematics(), hinge_limit);
         variables.extend(model.own_variables());
         let defaults = Parameters::from_starts(&variables);
+        let real_outputs = variables
+            .iter()
+            .filter(|v| v.causality == Output && v.var_type == VarType::Real)
+            .map(|v| (v.value_reference, v.name))
+            .collect();
         Ok(SurfaceFmu {
             model,
             variables,
+            real_outputs,
             parameters: defaults.clone(),
             defaults,
             deflection_command_rad: 0.0,
@@ -425,13 +453,8 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
         let a = self.actuator.as_mut().ok_or("not initialised")?;
         a.advance(h, &input)?;
         let t = a.time_s();
-        let outputs: Vec<(u32, &'static str)> = self
-            .variables
-            .iter()
-            .filter(|v| v.causality == Output && v.var_type == VarType::Real)
-            .map(|v| (v.value_reference, v.name))
-            .collect();
-        for (r, name) in outputs {
+        for k in 0..self.real_outputs.len() {
+            let (r, name) = self.real_outputs[k];
             let value = self.get_real(r);
             if !value.is_finite() {
                 return Err(format!("output '{name}' is {value} at t = {t} s"));

@@ -41,17 +41,11 @@ pub mod vr {
     pub const MOTOR_MODEL: u32 = 401;
 }
 
-pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "vsdeha",
-    model_name: "vsdeha",
-    guid: "{6f1c2a4e-3b7d-4e59-a2c8-1d5e9b7a0c32}",
-    description: "Variable Speed Digital Electro-Hydraulic Actuator (doctoral thesis, UFSC with Linköping University and Saab): digital pump of gear units on one variable-speed induction motor, on/off seat valves, cylinder; surface deflection command and hinge moment in",
-    default_start_s: 0.0,
-    default_stop_s: 3.0,
-    default_step_s: 1.0e-3,
-    log_categories: surface::LOG_CATEGORIES,
-    units: surface::UNITS,
-};
+pub static INFO: ModelInfo = surface::actuator_info(
+    "vsdeha",
+    "{6f1c2a4e-3b7d-4e59-a2c8-1d5e9b7a0c32}",
+    "Variable Speed Digital Electro-Hydraulic Actuator (doctoral thesis, UFSC with Linköping University and Saab): digital pump of gear units on one variable-speed induction motor, on/off seat valves, cylinder; surface deflection command and hinge moment in",
+);
 
 /// The configuration file of the FMU, relative to its resources.
 pub const CONFIG_FILE: &str = "vsdeha/elevon.toml";
@@ -98,12 +92,18 @@ impl VsdehaModel {
             .position(|(units, maps)| config.pump.units == *units && config.pump.maps_dir == *maps)
     }
 
-    /// The VSDEHA configuration the parameters describe.
-    pub fn effective_config(&self, p: &Parameters) -> VsdehaConfig {
-        let mut c = self.config.clone();
-        let k = p.int(vr::PUMP_CONFIGURATION).clamp(0, 1) as usize;
+    /// `config` with pump set `k` (units and maps).
+    fn with_pump_set(config: &VsdehaConfig, k: usize) -> VsdehaConfig {
+        let mut c = config.clone();
         c.pump.units = PUMP_SETS[k].0.iter().map(|s| s.to_string()).collect();
         c.pump.maps_dir = PUMP_SETS[k].1.to_string();
+        c
+    }
+
+    /// The VSDEHA configuration the parameters describe.
+    pub fn effective_config(&self, p: &Parameters) -> VsdehaConfig {
+        let k = p.int(vr::PUMP_CONFIGURATION).clamp(0, 1) as usize;
+        let mut c = Self::with_pump_set(&self.config, k);
         c.motor.model = if p.int(vr::MOTOR_MODEL) == 0 {
             MotorModelKind::Reduced
         } else {
@@ -139,10 +139,7 @@ impl ActuatorModel for VsdehaModel {
             ));
         }
         let load_set = |k: usize| -> Result<VsdehaData, String> {
-            let mut c = config.clone();
-            c.pump.units = PUMP_SETS[k].0.iter().map(|s| s.to_string()).collect();
-            c.pump.maps_dir = PUMP_SETS[k].1.to_string();
-            VsdehaData::load(&c, resources).map_err(|e| e.to_string())
+            VsdehaData::load(&Self::with_pump_set(&config, k), resources).map_err(|e| e.to_string())
         };
         let data = [load_set(0)?, load_set(1)?];
         Ok(VsdehaModel {
