@@ -3,6 +3,7 @@
 //! (a 1e-6 m³ volume behind an orifice has a time constant of microseconds, SPEC §2).
 
 pub mod check_valve;
+pub mod circuit;
 pub mod cylinder;
 pub mod flow;
 pub mod friction;

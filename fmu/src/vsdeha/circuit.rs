@@ -1,7 +1,12 @@
-//! The hydraulic circuit of the VSDEHA: which restriction joins which node (Figure 5.1/5.2),
-//! the implicit solve of pressures and piston velocity, and the energy each element takes.
+//! The VSDEHA's hydraulic circuit (Figure 5.1/5.2) as a composition of the shared components:
+//! which restriction joins which node. The implicit solve and the element powers are the
+//! shared [`crate::hydraulics::circuit`]'s; this file says what the VSDEHA is made of and books
+//! its energy ledger.
 
 use super::*;
+use crate::hydraulics::circuit::{
+    Circuit, CircuitState, Element, NodeVolume, PumpSource, Restriction, Terminal, MAX_NODES,
+};
 
 /// Indices of the manifold valves.
 pub(super) const SUPPLY_EXT: usize = 0;
@@ -11,400 +16,194 @@ const RETURN_RET: usize = 3;
 const BRAKE_EXT: usize = 4;
 const BRAKE_RET: usize = 5;
 
-/// How many times a step that did not converge is halved (1/64 of the internal step: there
-/// the compressibility term dominates the Jacobian and smooths the valves' kinks).
-const MAX_RETRY_DEPTH: u32 = 6;
+/// Valve banks handed to the circuit: the pump-unit outlet valves and the manifold valves.
+const PUMP_VALVES: usize = 0;
+const MANIFOLD: usize = 1;
 
-/// Hydraulic pressures of one Newton iterate.
-#[derive(Debug, Clone, Copy)]
-struct Nodes<'a> {
-    units: &'a [f64],
-    supply: f64,
-    ext: f64,
-    ret: f64,
-}
+/// Boundaries of fixed pressure: the pressurised return line and the pump suction.
+const TANK: usize = 0;
+const SUCTION: usize = 1;
 
-/// Kinds of restriction, for the energy ledger.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Element {
-    PumpValve,
-    UnitCheck,
-    Manifold,
-    ReliefOrLeak,
+/// Energy-ledger categories of the restrictions.
+const LEDGER_PUMP_VALVE: usize = 0;
+const LEDGER_UNIT_CHECK: usize = 1;
+const LEDGER_MANIFOLD: usize = 2;
+const LEDGER_RELIEF_OR_LEAK: usize = 3;
+
+/// The composition for `n` pump units. Nodes: the unit outlets 0..n, the supply line n, the
+/// extend side n + 1, the retract side n + 2.
+pub(super) fn compose(config: &VsdehaConfig, n: usize) -> Circuit {
+    let (supply, ext, ret) = (n, n + 1, n + 2);
+    let node = Terminal::Node;
+    let tank = Terminal::Fixed(TANK);
+    let m = &config.manifold;
+    let paths = m.valves_per_path;
+    let element = |from, to, restriction, ledger| Element {
+        from,
+        to,
+        restriction,
+        ledger,
+    };
+    let manifold = |index| Restriction::Valve {
+        bank: MANIFOLD,
+        index,
+        paths,
+    };
+    let brake = |index| Restriction::ValveThrottle {
+        bank: MANIFOLD,
+        index,
+        paths,
+        throttle_m5_ns: m.brake_throttle_m5_ns,
+    };
+    let mut elements = Vec::new();
+    for k in 0..n {
+        let pump_valve = Restriction::Valve {
+            bank: PUMP_VALVES,
+            index: k,
+            paths: 1.0,
+        };
+        elements.push(element(node(k), tank, pump_valve, LEDGER_PUMP_VALVE));
+        let check = Restriction::Check(config.unit_check_valve);
+        elements.push(element(node(k), node(supply), check, LEDGER_UNIT_CHECK));
+    }
+    let relief = Restriction::Relief(config.supply_relief);
+    elements.push(element(node(supply), tank, relief, LEDGER_RELIEF_OR_LEAK));
+    for (from, to, restriction) in [
+        (node(supply), node(ext), manifold(SUPPLY_EXT)),
+        (node(supply), node(ret), manifold(SUPPLY_RET)),
+        (node(ext), tank, manifold(RETURN_EXT)),
+        (node(ret), tank, manifold(RETURN_RET)),
+        (node(ext), tank, brake(BRAKE_EXT)),
+        (node(ret), tank, brake(BRAKE_RET)),
+    ] {
+        elements.push(element(from, to, restriction, LEDGER_MANIFOLD));
+    }
+    for (from, to, restriction) in [
+        (tank, node(ext), Restriction::Check(m.anti_cavitation)),
+        (tank, node(ret), Restriction::Check(m.anti_cavitation)),
+        (node(ext), tank, Restriction::Relief(m.chamber_relief)),
+        (node(ret), tank, Restriction::Relief(m.chamber_relief)),
+        (
+            node(ext),
+            node(ret),
+            Restriction::Laminar(config.cylinder.leakage_m5_ns),
+        ),
+    ] {
+        elements.push(element(from, to, restriction, LEDGER_RELIEF_OR_LEAK));
+    }
+    let mut volumes = vec![NodeVolume::Fixed(config.pump.unit_outlet_volume_m3); n];
+    volumes.push(NodeVolume::Fixed(config.pump.supply_volume_m3));
+    volumes.push(NodeVolume::CylinderExtend);
+    volumes.push(NodeVolume::CylinderRetract);
+    Circuit {
+        volumes,
+        boundary_pressures_pa: vec![config.return_pressure_pa, config.pump.suction_pressure_pa],
+        elements,
+        pumps: (0..n)
+            .map(|k| PumpSource::Unit {
+                unit: k,
+                inlet: SUCTION,
+                outlet: k,
+            })
+            .collect(),
+        cylinder: config.cylinder,
+        extend_node: ext,
+        retract_node: ret,
+        friction: config.friction,
+        density_kg_m3: config.fluid.density_kg_m3,
+        bulk_modulus_pa: config.fluid.bulk_modulus_pa,
+    }
 }
 
 impl Vsdeha {
-    pub(super) fn compression_energy(&self) -> f64 {
+    /// The circuit's view of the state: node pressures in the composition's order.
+    fn circuit_state(&self) -> CircuitState {
         let s = &self.state;
-        let cyl = &self.config.cylinder;
-        let beta = self.config.fluid.bulk_modulus_pa;
-        let mut e = 0.5 * self.config.pump.supply_volume_m3 * s.supply_pressure_pa.powi(2);
-        for p in &s.unit_pressure_pa {
-            e += 0.5 * self.config.pump.unit_outlet_volume_m3 * p * p;
-        }
-        e += 0.5 * cyl.volume_extend(s.position_m) * s.extend_pressure_pa.powi(2);
-        e += 0.5 * cyl.volume_retract(s.position_m) * s.retract_pressure_pa.powi(2);
-        e / beta
-    }
-
-    /// Visits every restriction of the network at the pressures `p`.
-    fn visit(&self, p: &Nodes, mut f: impl FnMut(Port, Port, f64, f64, Flow, Element)) {
         let n = self.n_units();
-        let rho = self.config.fluid.density_kg_m3;
-        let p_t = self.config.return_pressure_pa;
-        let m = &self.config.manifold;
-        let s = &self.state;
-        let (supply, ext, ret) = (Port::Node(n), Port::Node(n + 1), Port::Node(n + 2));
-        let tank = Port::Boundary;
-        for k in 0..n {
-            let u = Port::Node(k);
-            f(
-                u,
-                tank,
-                p.units[k],
-                p_t,
-                s.pump_valves[k].flow(rho, p.units[k] - p_t),
-                Element::PumpValve,
-            );
-            f(
-                u,
-                supply,
-                p.units[k],
-                p.supply,
-                self.config.unit_check_valve.flow(p.units[k] - p.supply),
-                Element::UnitCheck,
-            );
+        let mut pressures_pa = [0.0; MAX_NODES];
+        pressures_pa[..n].copy_from_slice(&s.unit_pressure_pa);
+        pressures_pa[n] = s.supply_pressure_pa;
+        pressures_pa[n + 1] = s.extend_pressure_pa;
+        pressures_pa[n + 2] = s.retract_pressure_pa;
+        CircuitState {
+            pressures_pa,
+            position_m: s.position_m,
+            velocity_m_s: s.velocity_m_s,
+            friction: s.friction,
         }
-        f(
-            supply,
-            tank,
-            p.supply,
-            p_t,
-            self.config.supply_relief.flow(p.supply - p_t),
-            Element::ReliefOrLeak,
-        );
-        let mv = &s.manifold_valves;
-        let npath = m.valves_per_path;
-        let valve = |i: usize, dp: f64| turbulent(npath * mv[i].k_now(rho, dp >= 0.0), dp);
-        f(
-            supply,
-            ext,
-            p.supply,
-            p.ext,
-            valve(SUPPLY_EXT, p.supply - p.ext),
-            Element::Manifold,
-        );
-        f(
-            supply,
-            ret,
-            p.supply,
-            p.ret,
-            valve(SUPPLY_RET, p.supply - p.ret),
-            Element::Manifold,
-        );
-        f(
-            ext,
-            tank,
-            p.ext,
-            p_t,
-            valve(RETURN_EXT, p.ext - p_t),
-            Element::Manifold,
-        );
-        f(
-            ret,
-            tank,
-            p.ret,
-            p_t,
-            valve(RETURN_RET, p.ret - p_t),
-            Element::Manifold,
-        );
-        let brake = |i: usize, dp: f64| {
-            orifice_then_throttle(
-                npath * mv[i].k_now(rho, dp >= 0.0),
-                m.brake_throttle_m5_ns,
-                dp,
-            )
-        };
-        f(
-            ext,
-            tank,
-            p.ext,
-            p_t,
-            brake(BRAKE_EXT, p.ext - p_t),
-            Element::Manifold,
-        );
-        f(
-            ret,
-            tank,
-            p.ret,
-            p_t,
-            brake(BRAKE_RET, p.ret - p_t),
-            Element::Manifold,
-        );
-        f(
-            tank,
-            ext,
-            p_t,
-            p.ext,
-            m.anti_cavitation.flow(p_t - p.ext),
-            Element::ReliefOrLeak,
-        );
-        f(
-            tank,
-            ret,
-            p_t,
-            p.ret,
-            m.anti_cavitation.flow(p_t - p.ret),
-            Element::ReliefOrLeak,
-        );
-        f(
-            ext,
-            tank,
-            p.ext,
-            p_t,
-            m.chamber_relief.flow(p.ext - p_t),
-            Element::ReliefOrLeak,
-        );
-        f(
-            ret,
-            tank,
-            p.ret,
-            p_t,
-            m.chamber_relief.flow(p.ret - p_t),
-            Element::ReliefOrLeak,
-        );
-        let k_leak = self.config.cylinder.leakage_m5_ns;
-        f(
-            ext,
-            ret,
-            p.ext,
-            p.ret,
-            crate::hydraulics::flow::laminar(k_leak, p.ext - p.ret),
-            Element::ReliefOrLeak,
-        );
     }
 
-    /// Implicit hydraulic–mechanical step at shaft speed `omega`, with its energy booked. A
-    /// Newton solve whose updates do not fall below the tolerance is never accepted: the step is
-    /// retried as two halves (with more iterations), down to 1/64; failing that, the error
-    /// names the time and the residual, the state left at the last accepted sub-step.
+    pub(super) fn compression_energy(&self) -> f64 {
+        self.circuit.compression_energy(&self.circuit_state())
+    }
+
+    /// Implicit hydraulic–mechanical step at shaft speed `omega`, with its energy booked after
+    /// every accepted (sub-)step; an error leaves the state at the last accepted sub-step.
     pub(super) fn hydraulic_step(
         &mut self,
         dt: f64,
         omega: f64,
         input: &RodInput,
-        depth: u32,
     ) -> Result<(), String> {
-        match self.solve_hydraulics(dt, omega, input, depth > 0) {
-            Ok(forces) => {
-                self.account(dt, omega, forces);
-                Ok(())
-            }
-            Err(_) if depth < MAX_RETRY_DEPTH => {
-                self.state.newton_retries += 1;
-                self.hydraulic_step(0.5 * dt, omega, input, depth + 1)?;
-                self.hydraulic_step(0.5 * dt, omega, input, depth + 1)
-            }
-            Err(residual) => Err(format!(
-                "the hydraulic solve did not converge at t = {:.6} s even at a step of {:.3e} s \
-                 (scaled residual {residual:.3e})",
-                self.state.time_s, dt
-            )),
-        }
-    }
-
-    /// One implicit solve; on success the state is moved to its end and the friction, load and
-    /// end-stop forces returned; on failure the state is untouched and the residual returned.
-    /// A `retry` gets more Newton iterations.
-    fn solve_hydraulics(
-        &mut self,
-        dt: f64,
-        omega: f64,
-        input: &RodInput,
-        retry: bool,
-    ) -> Result<[f64; 3], f64> {
+        let mut cs = self.circuit_state();
         let n = self.n_units();
-        let (i_s, i_e, i_r, i_v) = (n, n + 1, n + 2, n + 3);
-        let nu = n + 4;
-        let cfg = &self.config;
-        let cyl = &cfg.cylinder;
-        let beta = cfg.fluid.bulk_modulus_pa;
-        let p_suction = cfg.pump.suction_pressure_pa;
-        let s0 = &self.state;
-        let x0 = s0.position_m;
-        let caps = {
-            let mut c = [0.0; MAX_UNKNOWNS];
-            for ck in c.iter_mut().take(n) {
-                *ck = cfg.pump.unit_outlet_volume_m3 / beta;
-            }
-            c[i_s] = cfg.pump.supply_volume_m3 / beta;
-            c[i_e] = cyl.volume_extend(x0) / beta;
-            c[i_r] = cyl.volume_retract(x0) / beta;
-            c
-        };
-        let old = {
-            let mut y = Vector::zeros();
-            for k in 0..n {
-                y[k] = s0.unit_pressure_pa[k];
-            }
-            y[i_s] = s0.supply_pressure_pa;
-            y[i_e] = s0.extend_pressure_pa;
-            y[i_r] = s0.retract_pressure_pa;
-            y[i_v] = s0.velocity_m_s;
-            y
-        };
-        let mut unit_scale = Vector::from_element(1.0e6);
-        unit_scale[i_v] = 0.1;
-        let mut eq_scale = Vector::from_element(1.0e-4);
-        eq_scale[i_v] = 1.0e4;
-        let mut tolerance = Vector::from_element(100.0);
-        tolerance[i_v] = 1.0e-6;
-        let friction = self.config.friction;
-        let this = &*self;
-        let assemble = |y: &Vector, asm: &mut Assembly| {
-            let units_p: [f64; MAX_UNKNOWNS] =
-                std::array::from_fn(|k| if k < n { y[k] } else { 0.0 });
-            let nodes = Nodes {
-                units: &units_p[..n],
-                supply: y[i_s],
-                ext: y[i_e],
-                ret: y[i_r],
-            };
-            for i in 0..(n + 3) {
-                asm.capacitance(i, caps[i], dt, y[i], old[i]);
-            }
-            for k in 0..n {
-                let (q, dq) = this.units[k].flow(omega, y[k] - p_suction);
-                asm.source(k, q, dq);
-            }
-            this.visit(&nodes, |a, b, _, _, f, _| asm.flow(a, b, f));
-            // piston: chamber continuity terms and the equation of motion (eq. 5.8)
-            let v = y[i_v];
-            asm.residual[i_e] += cyl.area_extend_m2 * v;
-            asm.jacobian[(i_e, i_v)] += cyl.area_extend_m2;
-            asm.residual[i_r] -= cyl.area_retract_m2 * v;
-            asm.jacobian[(i_r, i_v)] -= cyl.area_retract_m2;
-            let x = x0 + dt * v;
-            let (f_load, k_load) = Self::load_force(input, x);
-            let (f_stop, k_stop) = cyl.end_stop(x);
-            let fr = s0.friction.evaluate(&friction, dt, v);
-            let m = cyl.mass_kg;
-            asm.residual[i_v] = m * (v - old[i_v]) / dt
-                - (y[i_e] * cyl.area_extend_m2
-                    - y[i_r] * cyl.area_retract_m2
-                    - fr.force_n
-                    - f_load
-                    + f_stop);
-            asm.jacobian[(i_v, i_v)] = m / dt + fr.dforce_dv + k_load * dt - k_stop * dt;
-            asm.jacobian[(i_v, i_e)] = -cyl.area_extend_m2;
-            asm.jacobian[(i_v, i_r)] = cyl.area_retract_m2;
-        };
-        // a retried sub-step gets more iterations: the damped Newton converges slowly where a
-        // valve or a check valve sits at its switching point
-        let max_iterations = if retry { 80 } else { 20 };
-        let solution = network::solve(
-            nu,
-            old,
-            &unit_scale,
-            &eq_scale,
-            &tolerance,
-            max_iterations,
-            assemble,
+        let (circuit, units) = (&self.circuit, &self.units);
+        let s = &mut self.state;
+        let banks: [&[SeatValve]; 2] = [&s.pump_valves, &s.manifold_valves];
+        let (e, stats, unit_flow, torque) = (
+            &mut s.energy,
+            (
+                &mut s.newton_iterations_max,
+                &mut s.newton_iterations_total,
+                &mut s.steps_total,
+            ),
+            &mut s.unit_flow_m3_s,
+            &mut s.pump_torque_nm,
         );
-        if !solution.converged || !solution.y.iter().all(|v| v.is_finite()) {
-            return Err(solution.residual_norm);
-        }
-        let y = solution.y;
-        let iterations = solution.iterations;
-        let friction_eval = s0.friction.evaluate(&friction, dt, y[i_v]);
-        // accept the step
-        let v = y[i_v];
-        let s = &mut self.state;
-        s.newton_iterations_max = s.newton_iterations_max.max(iterations);
-        s.newton_iterations_total += iterations as u64;
-        s.steps_total += 1;
-        for k in 0..n {
-            s.unit_pressure_pa[k] = y[k];
-        }
-        s.supply_pressure_pa = y[i_s];
-        s.extend_pressure_pa = y[i_e];
-        s.retract_pressure_pa = y[i_r];
-        s.velocity_m_s = v;
-        s.position_m = x0 + dt * v;
-        s.friction.bristle_m = friction_eval.bristle_m;
-        let (f_load, _) = Self::load_force(input, s.position_m);
-        let (f_stop, _) = cyl.end_stop(s.position_m);
-        Ok([friction_eval.force_n, f_load, f_stop])
-    }
-
-    /// Integrates the hydraulic part of the ledger over the accepted step.
-    pub(super) fn account(&mut self, dt: f64, omega: f64, forces: [f64; 3]) {
-        let n = self.n_units();
-        let p_t = self.config.return_pressure_pa;
-        let p_s = self.config.pump.suction_pressure_pa;
-        let cyl = self.config.cylinder;
-        let units_p: [f64; MAX_UNKNOWNS] = std::array::from_fn(|k| {
-            if k < n {
-                self.state.unit_pressure_pa[k]
-            } else {
-                0.0
-            }
-        });
-        let nodes = Nodes {
-            units: &units_p[..n],
-            supply: self.state.supply_pressure_pa,
-            ext: self.state.extend_pressure_pa,
-            ret: self.state.retract_pressure_pa,
+        let cyl = circuit.cylinder;
+        let mut book = |dt: f64, c: &CircuitState, forces: [f64; 3], iterations: u32| {
+            *stats.0 = (*stats.0).max(iterations);
+            *stats.1 += iterations as u64;
+            *stats.2 += 1;
+            let w = circuit.powers(omega, units, &banks, c);
+            unit_flow.copy_from_slice(&w.pump_flow_m3_s[..n]);
+            *torque = w.pump_torque_nm;
+            let v = c.velocity_m_s;
+            e.dhp_hydraulic_j += w.pump_hydraulic_w * dt;
+            e.pump_valve_loss_j += w.ledger_w[LEDGER_PUMP_VALVE] * dt;
+            e.check_valve_loss_j += w.ledger_w[LEDGER_UNIT_CHECK] * dt;
+            e.manifold_loss_j += w.ledger_w[LEDGER_MANIFOLD] * dt;
+            e.relief_and_leakage_loss_j += w.ledger_w[LEDGER_RELIEF_OR_LEAK] * dt;
+            e.return_line_exchange_j += (w.to_boundaries_w - w.drawn_by_pumps_w) * dt;
+            e.cylinder_hydraulic_j += w.cylinder_hydraulic_w * dt;
+            let [f_fric, f_load, f_stop] = forces;
+            e.friction_loss_j += f_fric * v * dt;
+            e.cylinder_mechanical_j += f_load * v * dt;
+            e.end_stop_j -= f_stop * v * dt;
+            e.kinetic_change_j = 0.5 * cyl.mass_kg * v * v;
         };
-        let mut dhp = 0.0;
-        let mut torque = 0.0;
-        let mut suction_draw = 0.0;
-        for k in 0..n {
-            let dp = units_p[k] - p_s;
-            let (q, _) = self.units[k].flow(omega, dp);
-            self.state.unit_flow_m3_s[k] = q;
-            torque += self.units[k].torque(omega, dp);
-            dhp += dp * q;
-            suction_draw += p_s * q;
-        }
-        let mut losses = [0.0; 4];
-        let mut to_tank = 0.0;
-        self.visit(&nodes, |a, b, pa, pb, f, kind| {
-            let i = match kind {
-                Element::PumpValve => 0,
-                Element::UnitCheck => 1,
-                Element::Manifold => 2,
-                Element::ReliefOrLeak => 3,
-            };
-            losses[i] += (pa - pb) * f.q;
-            if b == Port::Boundary {
-                to_tank += p_t * f.q;
-            }
-            if a == Port::Boundary {
-                to_tank -= p_t * f.q;
-            }
-        });
-        let s = &mut self.state;
-        let v = s.velocity_m_s;
-        let e = &mut s.energy;
-        e.dhp_hydraulic_j += dhp * dt;
-        e.pump_valve_loss_j += losses[0] * dt;
-        e.check_valve_loss_j += losses[1] * dt;
-        e.manifold_loss_j += losses[2] * dt;
-        e.relief_and_leakage_loss_j += losses[3] * dt;
-        e.return_line_exchange_j += (to_tank - suction_draw) * dt;
-        e.cylinder_hydraulic_j += (s.extend_pressure_pa * cyl.area_extend_m2
-            - s.retract_pressure_pa * cyl.area_retract_m2)
-            * v
-            * dt;
-        let [f_fric, f_load, f_stop] = forces;
-        e.friction_loss_j += f_fric * v * dt;
-        e.cylinder_mechanical_j += f_load * v * dt;
-        e.end_stop_j -= f_stop * v * dt;
-        e.kinetic_change_j = 0.5 * cyl.mass_kg * v * v;
-        s.pump_torque_nm = torque;
-        let stored = self.compression_energy();
-        self.state.energy.compression_stored_change_j = stored - self.state.initial_stored_j;
-        self.state.energy.drive = *self.state.drive.energy();
+        let result = circuit.advance(
+            s.time_s,
+            dt,
+            omega,
+            units,
+            &banks,
+            input,
+            &mut cs,
+            &mut s.newton_retries,
+            &mut book,
+        );
+        // the state at the end of the last accepted (sub-)step
+        s.unit_pressure_pa.copy_from_slice(&cs.pressures_pa[..n]);
+        s.supply_pressure_pa = cs.pressures_pa[n];
+        s.extend_pressure_pa = cs.pressures_pa[n + 1];
+        s.retract_pressure_pa = cs.pressures_pa[n + 2];
+        s.position_m = cs.position_m;
+        s.velocity_m_s = cs.velocity_m_s;
+        s.friction = cs.friction;
+        s.energy.compression_stored_change_j =
+            circuit.compression_energy(&cs) - s.initial_stored_j;
+        s.energy.drive = *s.drive.energy();
+        result
     }
 }

@@ -18,9 +18,7 @@ use crate::control::pump_unit_selector;
 use crate::control::valve_selector::{ManifoldCommand, ValveSelector};
 use crate::control::Direction;
 use crate::energy::EnergyLedger;
-use crate::hydraulics::flow::{orifice_then_throttle, turbulent, Flow};
 use crate::hydraulics::friction::LuGre;
-use crate::hydraulics::network::{self, Assembly, Port, Vector, MAX_UNKNOWNS};
 use crate::hydraulics::seat_valve::SeatValve;
 use crate::motor::{Drive, MotorParams};
 use crate::pump::curve::combination_speed;
@@ -74,6 +72,8 @@ pub struct VsdehaState {
 #[derive(Debug, Clone)]
 pub struct Vsdeha {
     pub config: VsdehaConfig,
+    /// the hydraulic composition built from the configuration
+    pub circuit: crate::hydraulics::circuit::Circuit,
     pub units: Vec<UnitCurve>,
     pub maps: Arc<PumpMaps>,
     pub motor: MotorParams,
@@ -179,6 +179,7 @@ impl Vsdeha {
             newton_retries: 0,
         };
         let mut v = Vsdeha {
+            circuit: circuit::compose(&config, n),
             config,
             units: data.units.clone(),
             maps: data.maps.clone(),
@@ -191,14 +192,6 @@ impl Vsdeha {
 
     fn n_units(&self) -> usize {
         self.units.len()
-    }
-
-    /// External load force on the rod, N, and its gradient with position.
-    fn load_force(input: &RodInput, x: f64) -> (f64, f64) {
-        (
-            input.external_force_n + input.load_stiffness_n_m * x,
-            input.load_stiffness_n_m,
-        )
     }
 
     /// Runs the control chain of Figure 5.8 once.
@@ -308,7 +301,7 @@ impl Vsdeha {
         s.electrical_power_w = out.electrical_power_w;
         let omega = out.speed_rad_s;
         let t0 = self.state.time_s;
-        self.hydraulic_step(dt, omega, input, 0)?;
+        self.hydraulic_step(dt, omega, input)?;
         self.state.time_s = t0 + dt;
         Ok(())
     }

@@ -1,0 +1,454 @@
+//! A hydraulic circuit as a composition of shared components, as Hopsan composes its
+//! component library: nodes (volumes), boundaries of fixed pressure, restrictions between them
+//! (seat valves, throttles, check and relief valves, laminar leakage), pump units feeding
+//! nodes, and one two-sided piston whose sides are two of the nodes. An architecture says which
+//! component joins which nodes; this module assembles the implicit step (backward Euler, damped
+//! Newton on node pressures and piston velocity, [`super::network`]) and the power of every
+//! element for the energy ledger. The VSDEHA and the EHA are two such compositions.
+
+use super::check_valve::CheckValve;
+use super::cylinder::CylinderParams;
+use super::flow::{laminar, orifice_then_throttle, turbulent, Flow};
+use super::friction::{LuGre, LuGreParams};
+use super::network::{self, Assembly, Port, Vector, MAX_UNKNOWNS};
+use super::relief_valve::ReliefValve;
+use super::seat_valve::SeatValve;
+use crate::actuator::RodInput;
+use crate::pump::UnitCurve;
+
+/// Largest number of pressure nodes (one unknown is the piston velocity).
+pub const MAX_NODES: usize = MAX_UNKNOWNS - 1;
+/// Largest number of energy-ledger categories of a circuit's restrictions.
+pub const MAX_LEDGER: usize = 6;
+/// How many times a step that did not converge is halved (1/64 of the internal step: there
+/// the compressibility term dominates the Jacobian and smooths the valves' kinks).
+const MAX_RETRY_DEPTH: u32 = 6;
+/// Newton iterations of a first try, and of a retried (halved) step.
+const ITERATIONS: [u32; 2] = [20, 80];
+
+/// One end of a restriction: a node, or a boundary of fixed pressure (index into
+/// [`Circuit::boundary_pressures_pa`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Terminal {
+    Node(usize),
+    Fixed(usize),
+}
+
+/// What restricts the flow between two terminals.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Restriction {
+    /// seat valve `index` of valve bank `bank`, `paths` of them in parallel (turbulent orifice
+    /// with the valve's present opening and direction-dependent discharge coefficient)
+    Valve {
+        bank: usize,
+        index: usize,
+        paths: f64,
+    },
+    /// the same valve in series with a laminar throttle (the VSDEHA's brake path, §5.3.2)
+    ValveThrottle {
+        bank: usize,
+        index: usize,
+        paths: f64,
+        throttle_m5_ns: f64,
+    },
+    Check(CheckValve),
+    Relief(ReliefValve),
+    /// laminar leakage, m⁵/(N·s)
+    Laminar(f64),
+}
+
+/// A restriction from `from` to `to` (flow positive that way), booked under ledger `ledger`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Element {
+    pub from: Terminal,
+    pub to: Terminal,
+    pub restriction: Restriction,
+    pub ledger: usize,
+}
+
+/// A pump unit (curve index `unit` of the units handed to the step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PumpSource {
+    /// draws from a boundary and delivers into `outlet` (a DHP unit, §5.3.4)
+    Unit {
+        unit: usize,
+        inlet: usize,
+        outlet: usize,
+    },
+    /// reversible, between two nodes: positive shaft speed pumps from `a` to `b` (an EHA pump)
+    Reversible { unit: usize, a: usize, b: usize },
+}
+
+/// The volume of a node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NodeVolume {
+    Fixed(f64),
+    /// the piston's extend side (dead volume + area × position)
+    CylinderExtend,
+    /// the piston's retract side
+    CylinderRetract,
+}
+
+/// The composition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Circuit {
+    pub volumes: Vec<NodeVolume>,
+    pub boundary_pressures_pa: Vec<f64>,
+    pub elements: Vec<Element>,
+    pub pumps: Vec<PumpSource>,
+    pub cylinder: CylinderParams,
+    /// the piston's extend and retract nodes
+    pub extend_node: usize,
+    pub retract_node: usize,
+    pub friction: LuGreParams,
+    pub density_kg_m3: f64,
+    pub bulk_modulus_pa: f64,
+}
+
+/// What changes in a circuit's step: node pressures and the piston.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CircuitState {
+    pub pressures_pa: [f64; MAX_NODES],
+    pub position_m: f64,
+    pub velocity_m_s: f64,
+    pub friction: LuGre,
+}
+
+/// Friction, external load and end-stop force at the end of an accepted step, N.
+pub type Forces = [f64; 3];
+
+/// Powers over an accepted step, W (flows m³/s, torque N·m).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Powers {
+    /// Σ Δp·q of the pump units (eq. 7.3)
+    pub pump_hydraulic_w: f64,
+    /// shaft torque the pump units take
+    pub pump_torque_nm: f64,
+    /// flow of each pump source
+    pub pump_flow_m3_s: [f64; MAX_NODES],
+    /// Δp·q of the restrictions, by ledger category
+    pub ledger_w: [f64; MAX_LEDGER],
+    /// p·q handed to the fixed-pressure boundaries by the restrictions, net
+    pub to_boundaries_w: f64,
+    /// p·q the pump units draw from their boundary inlets
+    pub drawn_by_pumps_w: f64,
+    /// (p_ext·A_ext − p_ret·A_ret)·v (eq. 7.4)
+    pub cylinder_hydraulic_w: f64,
+}
+
+/// Delivered flow of a reversible unit from `a` to `b` at shaft speed ω with p_b − p_a = Δ, and
+/// its slope in Δ: a unit curve run forwards or backwards.
+fn reversible_flow(unit: &UnitCurve, omega: f64, delta: f64) -> (f64, f64) {
+    if omega >= 0.0 {
+        unit.flow(omega, delta)
+    } else {
+        let (q, dq) = unit.flow(-omega, -delta);
+        (-q, dq)
+    }
+}
+
+/// Shaft torque of a reversible unit (its sign follows the speed while it pumps).
+fn reversible_torque(unit: &UnitCurve, omega: f64, delta: f64) -> f64 {
+    if omega >= 0.0 {
+        unit.torque(omega, delta)
+    } else {
+        -unit.torque(-omega, -delta)
+    }
+}
+
+impl Circuit {
+    pub fn n_nodes(&self) -> usize {
+        self.volumes.len()
+    }
+
+    fn volume(&self, node: usize, position_m: f64) -> f64 {
+        match self.volumes[node] {
+            NodeVolume::Fixed(v) => v,
+            NodeVolume::CylinderExtend => self.cylinder.volume_extend(position_m),
+            NodeVolume::CylinderRetract => self.cylinder.volume_retract(position_m),
+        }
+    }
+
+    /// ½·(V/β)·p² summed over the nodes, J.
+    pub fn compression_energy(&self, s: &CircuitState) -> f64 {
+        let mut e = 0.0;
+        for i in 0..self.n_nodes() {
+            e += 0.5 * self.volume(i, s.position_m) * s.pressures_pa[i].powi(2);
+        }
+        e / self.bulk_modulus_pa
+    }
+
+    fn pressure(&self, t: Terminal, nodes: &[f64]) -> f64 {
+        match t {
+            Terminal::Node(i) => nodes[i],
+            Terminal::Fixed(b) => self.boundary_pressures_pa[b],
+        }
+    }
+
+    fn port(t: Terminal) -> Port {
+        match t {
+            Terminal::Node(i) => Port::Node(i),
+            Terminal::Fixed(_) => Port::Boundary,
+        }
+    }
+
+    /// Visits every restriction at the node pressures `nodes` with its terminals' pressures.
+    fn visit(
+        &self,
+        nodes: &[f64],
+        banks: &[&[SeatValve]],
+        mut f: impl FnMut(&Element, f64, f64, Flow),
+    ) {
+        let rho = self.density_kg_m3;
+        for e in &self.elements {
+            let (pa, pb) = (self.pressure(e.from, nodes), self.pressure(e.to, nodes));
+            let dp = pa - pb;
+            let flow = match e.restriction {
+                Restriction::Valve { bank, index, paths } => {
+                    turbulent(paths * banks[bank][index].k_now(rho, dp >= 0.0), dp)
+                }
+                Restriction::ValveThrottle {
+                    bank,
+                    index,
+                    paths,
+                    throttle_m5_ns,
+                } => orifice_then_throttle(
+                    paths * banks[bank][index].k_now(rho, dp >= 0.0),
+                    throttle_m5_ns,
+                    dp,
+                ),
+                Restriction::Check(c) => c.flow(dp),
+                Restriction::Relief(r) => r.flow(dp),
+                Restriction::Laminar(k) => laminar(k, dp),
+            };
+            f(e, pa, pb, flow);
+        }
+    }
+
+    /// One implicit step of `dt` at shaft speed `omega`: on success `s` is moved to its end and
+    /// the forces returned; on failure (Newton did not converge within `max_iterations`) `s` is
+    /// untouched and the scaled residual returned.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step(
+        &self,
+        dt: f64,
+        omega: f64,
+        units: &[UnitCurve],
+        banks: &[&[SeatValve]],
+        input: &RodInput,
+        s: &mut CircuitState,
+        max_iterations: u32,
+    ) -> Result<(Forces, u32), f64> {
+        let n = self.n_nodes();
+        let i_v = n;
+        let nu = n + 1;
+        let cyl = &self.cylinder;
+        let x0 = s.position_m;
+        let caps: [f64; MAX_NODES] = std::array::from_fn(|i| {
+            if i < n {
+                self.volume(i, x0) / self.bulk_modulus_pa
+            } else {
+                0.0
+            }
+        });
+        let mut old = Vector::zeros();
+        for i in 0..n {
+            old[i] = s.pressures_pa[i];
+        }
+        old[i_v] = s.velocity_m_s;
+        let mut unit_scale = Vector::from_element(1.0e6);
+        unit_scale[i_v] = 0.1;
+        let mut eq_scale = Vector::from_element(1.0e-4);
+        eq_scale[i_v] = 1.0e4;
+        let mut tolerance = Vector::from_element(100.0);
+        tolerance[i_v] = 1.0e-6;
+        let (i_e, i_r) = (self.extend_node, self.retract_node);
+        let s0 = *s;
+        let assemble = |y: &Vector, asm: &mut Assembly| {
+            let nodes: [f64; MAX_NODES] = std::array::from_fn(|k| if k < n { y[k] } else { 0.0 });
+            for i in 0..n {
+                asm.capacitance(i, caps[i], dt, y[i], old[i]);
+            }
+            for p in &self.pumps {
+                match *p {
+                    PumpSource::Unit {
+                        unit,
+                        inlet,
+                        outlet,
+                    } => {
+                        let (q, dq) = units[unit]
+                            .flow(omega, y[outlet] - self.boundary_pressures_pa[inlet]);
+                        asm.source(outlet, q, dq);
+                    }
+                    PumpSource::Reversible { unit, a, b } => {
+                        let (q, dq) = reversible_flow(&units[unit], omega, y[b] - y[a]);
+                        asm.residual[a] += q;
+                        asm.residual[b] -= q;
+                        asm.jacobian[(a, a)] -= dq;
+                        asm.jacobian[(a, b)] += dq;
+                        asm.jacobian[(b, b)] -= dq;
+                        asm.jacobian[(b, a)] += dq;
+                    }
+                }
+            }
+            self.visit(&nodes[..n], banks, |e, _, _, f| {
+                asm.flow(Self::port(e.from), Self::port(e.to), f)
+            });
+            // piston: chamber continuity terms and the equation of motion (eq. 5.8)
+            let v = y[i_v];
+            asm.residual[i_e] += cyl.area_extend_m2 * v;
+            asm.jacobian[(i_e, i_v)] += cyl.area_extend_m2;
+            asm.residual[i_r] -= cyl.area_retract_m2 * v;
+            asm.jacobian[(i_r, i_v)] -= cyl.area_retract_m2;
+            let x = x0 + dt * v;
+            let (f_load, k_load) = load_force(input, x);
+            let (f_stop, k_stop) = cyl.end_stop(x);
+            let fr = s0.friction.evaluate(&self.friction, dt, v);
+            let m = cyl.mass_kg;
+            asm.residual[i_v] = m * (v - old[i_v]) / dt
+                - (y[i_e] * cyl.area_extend_m2 - y[i_r] * cyl.area_retract_m2
+                    - fr.force_n
+                    - f_load
+                    + f_stop);
+            asm.jacobian[(i_v, i_v)] = m / dt + fr.dforce_dv + k_load * dt - k_stop * dt;
+            asm.jacobian[(i_v, i_e)] = -cyl.area_extend_m2;
+            asm.jacobian[(i_v, i_r)] = cyl.area_retract_m2;
+        };
+        let solution = network::solve(
+            nu,
+            old,
+            &unit_scale,
+            &eq_scale,
+            &tolerance,
+            max_iterations,
+            assemble,
+        );
+        if !solution.converged || !solution.y.iter().all(|v| v.is_finite()) {
+            return Err(solution.residual_norm);
+        }
+        let y = solution.y;
+        let friction_eval = s0.friction.evaluate(&self.friction, dt, y[i_v]);
+        for i in 0..n {
+            s.pressures_pa[i] = y[i];
+        }
+        s.velocity_m_s = y[i_v];
+        s.position_m = x0 + dt * y[i_v];
+        s.friction.bristle_m = friction_eval.bristle_m;
+        let (f_load, _) = load_force(input, s.position_m);
+        let (f_stop, _) = cyl.end_stop(s.position_m);
+        Ok(([friction_eval.force_n, f_load, f_stop], solution.iterations))
+    }
+
+    /// Advances `s` by `dt` (from time `t0_s`, for the message): a Newton solve whose updates do
+    /// not fall below the tolerance is never accepted; the step is retried as two halves (with
+    /// more iterations), down to 1/64; failing that, the error names the time and the residual
+    /// and `s` is left at the last accepted sub-step. `accept` is called after every accepted
+    /// (sub-)step with its length, state, forces and Newton iterations; `retries` counts halvings.
+    #[allow(clippy::too_many_arguments)]
+    pub fn advance(
+        &self,
+        t0_s: f64,
+        dt: f64,
+        omega: f64,
+        units: &[UnitCurve],
+        banks: &[&[SeatValve]],
+        input: &RodInput,
+        s: &mut CircuitState,
+        retries: &mut u64,
+        accept: &mut dyn FnMut(f64, &CircuitState, Forces, u32),
+    ) -> Result<(), String> {
+        self.advance_at(t0_s, dt, omega, units, banks, input, s, retries, accept, 0)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn advance_at(
+        &self,
+        t0_s: f64,
+        dt: f64,
+        omega: f64,
+        units: &[UnitCurve],
+        banks: &[&[SeatValve]],
+        input: &RodInput,
+        s: &mut CircuitState,
+        retries: &mut u64,
+        accept: &mut dyn FnMut(f64, &CircuitState, Forces, u32),
+        depth: u32,
+    ) -> Result<(), String> {
+        let iterations = ITERATIONS[(depth > 0) as usize];
+        match self.step(dt, omega, units, banks, input, s, iterations) {
+            Ok((forces, it)) => {
+                accept(dt, s, forces, it);
+                Ok(())
+            }
+            Err(_) if depth < MAX_RETRY_DEPTH => {
+                *retries += 1;
+                let h = 0.5 * dt;
+                self.advance_at(t0_s, h, omega, units, banks, input, s, retries, accept, depth + 1)?;
+                self.advance_at(t0_s, h, omega, units, banks, input, s, retries, accept, depth + 1)
+            }
+            Err(residual) => Err(format!(
+                "the hydraulic solve did not converge at t = {t0_s:.6} s even at a step of \
+                 {dt:.3e} s (scaled residual {residual:.3e})"
+            )),
+        }
+    }
+
+    /// The power of every element at the accepted state `s`.
+    pub fn powers(
+        &self,
+        omega: f64,
+        units: &[UnitCurve],
+        banks: &[&[SeatValve]],
+        s: &CircuitState,
+    ) -> Powers {
+        let n = self.n_nodes();
+        let nodes = &s.pressures_pa[..n];
+        let mut w = Powers::default();
+        for (k, p) in self.pumps.iter().enumerate() {
+            let (q, dp) = match *p {
+                PumpSource::Unit {
+                    unit,
+                    inlet,
+                    outlet,
+                } => {
+                    let p_in = self.boundary_pressures_pa[inlet];
+                    let dp = nodes[outlet] - p_in;
+                    let (q, _) = units[unit].flow(omega, dp);
+                    w.pump_torque_nm += units[unit].torque(omega, dp);
+                    w.drawn_by_pumps_w += p_in * q;
+                    (q, dp)
+                }
+                PumpSource::Reversible { unit, a, b } => {
+                    let dp = nodes[b] - nodes[a];
+                    let (q, _) = reversible_flow(&units[unit], omega, dp);
+                    w.pump_torque_nm += reversible_torque(&units[unit], omega, dp);
+                    (q, dp)
+                }
+            };
+            w.pump_flow_m3_s[k] = q;
+            w.pump_hydraulic_w += dp * q;
+        }
+        self.visit(nodes, banks, |e, pa, pb, f| {
+            w.ledger_w[e.ledger] += (pa - pb) * f.q;
+            if let Terminal::Fixed(_) = e.to {
+                w.to_boundaries_w += pb * f.q;
+            }
+            if let Terminal::Fixed(_) = e.from {
+                w.to_boundaries_w -= pa * f.q;
+            }
+        });
+        let cyl = &self.cylinder;
+        w.cylinder_hydraulic_w = (nodes[self.extend_node] * cyl.area_extend_m2
+            - nodes[self.retract_node] * cyl.area_retract_m2)
+            * s.velocity_m_s;
+        w
+    }
+}
+
+/// External load force on the rod, N, and its gradient with position.
+pub fn load_force(input: &RodInput, x: f64) -> (f64, f64) {
+    (
+        input.external_force_n + input.load_stiffness_n_m * x,
+        input.load_stiffness_n_m,
+    )
+}
