@@ -42,6 +42,19 @@ pub struct RodInput {
     pub load_stiffness_n_m: f64,
 }
 
+/// How an advance of `dt` divides into internal steps of `h`: whole steps and the length of a
+/// shorter last one (0 when `dt` is a whole number of steps). Ten advances of 1 ms therefore
+/// run the very same internal steps as one of 10 ms.
+pub fn internal_steps(dt: f64, h: f64) -> (usize, f64) {
+    let ratio = dt / h;
+    let whole = ratio.round();
+    if (ratio - whole).abs() < 1e-9 {
+        (whole as usize, 0.0)
+    } else {
+        (ratio.floor() as usize, dt - ratio.floor() * h)
+    }
+}
+
 /// The cumulative energies every architecture reports alike (J, since the start).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ActuatorEnergies {

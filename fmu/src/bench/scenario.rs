@@ -2,6 +2,7 @@
 
 use super::metrics::{step_metrics, StepMetrics};
 use crate::config::{parse_toml, VsdehaConfig};
+use crate::eha::{Eha, EhaConfig, EhaData};
 use crate::energy::EnergyLedger;
 use crate::motor::MotorModelKind;
 use crate::vsdeha::{RodInput, Vsdeha, VsdehaData};
@@ -62,12 +63,24 @@ pub struct Case {
     pub reference_m: Option<TimeTable>,
 }
 
+/// Which architecture a scenario's configuration describes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BenchActuator {
+    #[default]
+    Vsdeha,
+    Eha,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     #[serde(default)]
     pub description: String,
-    /// VSDEHA configuration, relative to resources/
+    /// the architecture (default: the VSDEHA)
+    #[serde(default)]
+    pub actuator: BenchActuator,
+    /// actuator configuration, relative to resources/
     pub config: String,
     pub duration_s: f64,
     pub output_interval_s: f64,
@@ -118,6 +131,21 @@ impl Scenario {
             }
             Ok(())
         };
+        if self.actuator == BenchActuator::Eha {
+            for c in &self.cases {
+                let vsdeha_only = [
+                    ("assistive_load", c.assistive_load.is_some()),
+                    ("speed_reference_filter", c.speed_reference_filter.is_some()),
+                    ("suction_pressure_pa", c.suction_pressure_pa.is_some()),
+                ];
+                if let Some((key, _)) = vsdeha_only.iter().find(|(_, set)| *set) {
+                    return Err(format!(
+                        "case '{}': '{key}' is a VSDEHA setting; the EHA has none",
+                        c.name
+                    ));
+                }
+            }
+        }
         check("reference_m", &self.reference_m)?;
         check("load.force_n", &self.load.force_n)?;
         for c in &self.cases {
@@ -182,6 +210,76 @@ pub fn case_config(
     Ok(cfg)
 }
 
+/// What the bench runner needs of an actuator.
+trait BenchRun {
+    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String>;
+    fn signal_names(&self) -> Vec<String>;
+    fn signal_values(&self, out: &mut Vec<f64>);
+    fn position_m(&self) -> f64;
+    fn ledger(&self) -> EnergyLedger;
+    fn newton_iterations_max(&self) -> u32;
+}
+
+impl BenchRun for Vsdeha {
+    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
+        Vsdeha::advance(self, dt, input)
+    }
+    fn signal_names(&self) -> Vec<String> {
+        Vsdeha::signal_names(self)
+    }
+    fn signal_values(&self, out: &mut Vec<f64>) {
+        Vsdeha::signal_values(self, out)
+    }
+    fn position_m(&self) -> f64 {
+        self.state.position_m
+    }
+    fn ledger(&self) -> EnergyLedger {
+        self.state.energy
+    }
+    fn newton_iterations_max(&self) -> u32 {
+        self.state.newton_iterations_max
+    }
+}
+
+impl BenchRun for Eha {
+    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
+        Eha::advance(self, dt, input)
+    }
+    fn signal_names(&self) -> Vec<String> {
+        Eha::signal_names(self)
+    }
+    fn signal_values(&self, out: &mut Vec<f64>) {
+        Eha::signal_values(self, out)
+    }
+    fn position_m(&self) -> f64 {
+        self.state.position_m
+    }
+    fn ledger(&self) -> EnergyLedger {
+        self.state.energy
+    }
+    fn newton_iterations_max(&self) -> u32 {
+        self.state.newton_iterations_max
+    }
+}
+
+/// The EHA configuration of one case (motor model and step; the rest is the VSDEHA's).
+pub fn eha_case_config(
+    resources: &Path,
+    scenario: &Scenario,
+    case: &Case,
+) -> Result<EhaConfig, ModelError> {
+    let mut cfg = EhaConfig::load(&resources.join(&scenario.config))?;
+    if let Some(m) = case.motor_model {
+        cfg.motor.model = m;
+    }
+    if let Some(h) = case.step_s {
+        cfg.step_s = h;
+    }
+    cfg.validate()
+        .map_err(|m| ModelError::Invalid(format!("case '{}': {m}", case.name)))?;
+    Ok(cfg)
+}
+
 /// Runs one case; `progress` is told the simulated time now and then.
 pub fn run_case(
     resources: &Path,
@@ -189,25 +287,47 @@ pub fn run_case(
     case: &Case,
     progress: &mut dyn FnMut(f64),
 ) -> Result<CaseResult, ModelError> {
-    let cfg = case_config(resources, scenario, case)?;
-    let data = VsdehaData::load(&cfg, resources)?;
+    let x0 = case
+        .initial_position_m
+        .unwrap_or(scenario.initial_position_m);
+    let f0 = table_value(&scenario.load.force_n, 0.0) + scenario.load.stiffness_n_m * x0;
+    match scenario.actuator {
+        BenchActuator::Vsdeha => {
+            let cfg = case_config(resources, scenario, case)?;
+            let data = VsdehaData::load(&cfg, resources)?;
+            let chunk = cfg.control.sample_period_s;
+            let act = Vsdeha::new_loaded(cfg, &data, x0, f0);
+            simulate(act, scenario, case, chunk, progress)
+        }
+        BenchActuator::Eha => {
+            let cfg = eha_case_config(resources, scenario, case)?;
+            let data = EhaData::load(&cfg, resources)?;
+            let chunk = cfg.control.sample_period_s;
+            let act = Eha::new(cfg, &data, x0, f0);
+            simulate(act, scenario, case, chunk, progress)
+        }
+    }
+}
+
+/// Runs the case on `act` in chunks of one control sample and measures it.
+fn simulate<A: BenchRun>(
+    mut act: A,
+    scenario: &Scenario,
+    case: &Case,
+    chunk: f64,
+    progress: &mut dyn FnMut(f64),
+) -> Result<CaseResult, ModelError> {
     let reference = case
         .reference_m
         .clone()
         .unwrap_or_else(|| scenario.reference_m.clone());
     let duration = case.duration_s.unwrap_or(scenario.duration_s);
-    let x0 = case
-        .initial_position_m
-        .unwrap_or(scenario.initial_position_m);
-    let chunk = cfg.control.sample_period_s;
-    let f0 = table_value(&scenario.load.force_n, 0.0) + scenario.load.stiffness_n_m * x0;
-    let mut act = Vsdeha::new_loaded(cfg, &data, x0, f0);
     let columns = act.signal_names();
     let mut rows = Vec::new();
     let n_chunks = (duration / chunk).round() as usize;
     let every = ((scenario.output_interval_s / chunk).round() as usize).max(1);
     let mut row = Vec::new();
-    let mut record = |act: &Vsdeha, rows: &mut Vec<Vec<f64>>, r: f64, f: f64| {
+    let mut record = |act: &A, rows: &mut Vec<Vec<f64>>, r: f64, f: f64| {
         row.clear();
         act.signal_values(&mut row);
         row.insert(1, r);
@@ -226,7 +346,7 @@ pub fn run_case(
                 &act,
                 &mut rows,
                 input.position_reference_m,
-                input.external_force_n + input.load_stiffness_n_m * act.state.position_m,
+                input.external_force_n + input.load_stiffness_n_m * act.position_m(),
             );
         }
         act.advance(chunk, &input).map_err(ModelError::Invalid)?;
@@ -266,7 +386,7 @@ pub fn run_case(
             }
         })
         .collect();
-    let energy = act.state.energy;
+    let energy = act.ledger();
     Ok(CaseResult {
         name: case.name.clone(),
         steps,
@@ -274,7 +394,7 @@ pub fn run_case(
         energy,
         energy_balance_residual: energy.relative_residual(),
         hydraulic_balance_residual_j: energy.hydraulic_residual_j(),
-        newton_iterations_max: act.state.newton_iterations_max,
+        newton_iterations_max: act.newton_iterations_max(),
         columns: cols,
         rows,
     })

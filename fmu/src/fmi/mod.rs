@@ -3,7 +3,7 @@
 //! - [`model`]: what a model provides to become an FMU (its variable table, get/set, step,
 //!   state), as an object.
 //! - [`surface`]: the surface-actuator interface all actuator FMUs share, over an
-//!   architecture's [`surface::ActuatorModel`]; [`vsdeha_model`] and [`ideal_model`] are two.
+//!   architecture's [`surface::ActuatorModel`]: [`vsdeha_model`], [`eha_model`], [`ideal_model`].
 //! - [`instance`]: the instance state machine of the standard, checking every call (as the
 //!   Reference FMUs' `fmi2Functions.c` does), safe Rust.
 //! - [`model_description`]: writes `modelDescription.xml` from the variable table.
@@ -13,6 +13,7 @@
 //! - [`MODELS`]: the actuator kinds exported — the one place a new architecture is added.
 
 pub mod abi;
+pub mod eha_model;
 pub mod ideal_model;
 pub mod instance;
 pub mod model;
@@ -34,6 +35,11 @@ pub const MODELS: &[ModelKind] = &[
         info: &vsdeha_model::INFO,
         instantiate: vsdeha_model::VsdehaFmu::boxed,
         resources: vsdeha_model::RESOURCES,
+    },
+    ModelKind {
+        info: &eha_model::INFO,
+        instantiate: eha_model::EhaFmu::boxed,
+        resources: eha_model::RESOURCES,
     },
 ];
 

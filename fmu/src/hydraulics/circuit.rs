@@ -136,24 +136,32 @@ pub struct Powers {
     pub cylinder_hydraulic_w: f64,
 }
 
-/// Delivered flow of a reversible unit from `a` to `b` at shaft speed ω with p_b − p_a = Δ, and
-/// its slope in Δ: a unit curve run forwards or backwards.
-fn reversible_flow(unit: &UnitCurve, omega: f64, delta: f64) -> (f64, f64) {
-    if omega >= 0.0 {
-        unit.flow(omega, delta)
-    } else {
-        let (q, dq) = unit.flow(-omega, -delta);
-        (-q, dq)
-    }
+/// Delivered flow of a reversible gear unit from `a` to `b` at shaft speed ω (positive pumps
+/// a → b) against Δ = p_b − p_a, and its slope in Δ. The unit curve's slip a(|Δ|) holds in
+/// both directions and its leakage b(|Δ|) (negative) always runs from the high to the low
+/// port: q = a(|Δ|)·ω + sgn(Δ)·b(|Δ|), continuous through zero speed and zero differential.
+pub fn reversible_flow(unit: &UnitCurve, omega: f64, delta: f64) -> (f64, f64) {
+    let (m, sg) = (delta.abs(), if delta >= 0.0 { 1.0 } else { -1.0 });
+    (
+        unit.a(m) * omega + sg * unit.b(m),
+        unit.da_dp(m) * sg * omega + unit.db_dp(m),
+    )
 }
 
-/// Shaft torque of a reversible unit (its sign follows the speed while it pumps).
-fn reversible_torque(unit: &UnitCurve, omega: f64, delta: f64) -> f64 {
-    if omega >= 0.0 {
-        unit.torque(omega, delta)
-    } else {
-        -unit.torque(-omega, -delta)
-    }
+/// Shaft torque of a reversible unit: the ideal torque of the effective displacement against
+/// Δ (whatever the rotation), viscous loss with the speed, Coulomb and pressure-proportional
+/// losses against the rotation (eq. 4.10 run both ways).
+pub fn reversible_torque(unit: &UnitCurve, omega: f64, delta: f64) -> f64 {
+    let m = delta.abs();
+    let rotation = if omega >= 0.0 { 1.0 } else { -1.0 };
+    unit.a(m).max(unit.ideal_a()) * delta + unit.c0 * omega + rotation * (unit.d0 + unit.d1 * m)
+}
+
+/// The speed at which a reversible unit delivers `q` from `a` to `b` against Δ = p_b − p_a
+/// (the inverse of [`reversible_flow`], eq. 4.12 run both ways).
+pub fn reversible_speed(unit: &UnitCurve, q: f64, delta: f64) -> f64 {
+    let (m, sg) = (delta.abs(), if delta >= 0.0 { 1.0 } else { -1.0 });
+    (q - sg * unit.b(m)) / unit.a(m)
 }
 
 impl Circuit {
@@ -276,8 +284,8 @@ impl Circuit {
                         inlet,
                         outlet,
                     } => {
-                        let (q, dq) = units[unit]
-                            .flow(omega, y[outlet] - self.boundary_pressures_pa[inlet]);
+                        let (q, dq) =
+                            units[unit].flow(omega, y[outlet] - self.boundary_pressures_pa[inlet]);
                         asm.source(outlet, q, dq);
                     }
                     PumpSource::Reversible { unit, a, b } => {
@@ -306,7 +314,8 @@ impl Circuit {
             let fr = s0.friction.evaluate(&self.friction, dt, v);
             let m = cyl.mass_kg;
             asm.residual[i_v] = m * (v - old[i_v]) / dt
-                - (y[i_e] * cyl.area_extend_m2 - y[i_r] * cyl.area_retract_m2
+                - (y[i_e] * cyl.area_extend_m2
+                    - y[i_r] * cyl.area_retract_m2
                     - fr.force_n
                     - f_load
                     + f_stop);
@@ -383,8 +392,30 @@ impl Circuit {
             Err(_) if depth < MAX_RETRY_DEPTH => {
                 *retries += 1;
                 let h = 0.5 * dt;
-                self.advance_at(t0_s, h, omega, units, banks, input, s, retries, accept, depth + 1)?;
-                self.advance_at(t0_s, h, omega, units, banks, input, s, retries, accept, depth + 1)
+                self.advance_at(
+                    t0_s,
+                    h,
+                    omega,
+                    units,
+                    banks,
+                    input,
+                    s,
+                    retries,
+                    accept,
+                    depth + 1,
+                )?;
+                self.advance_at(
+                    t0_s,
+                    h,
+                    omega,
+                    units,
+                    banks,
+                    input,
+                    s,
+                    retries,
+                    accept,
+                    depth + 1,
+                )
             }
             Err(residual) => Err(format!(
                 "the hydraulic solve did not converge at t = {t0_s:.6} s even at a step of \
@@ -451,4 +482,43 @@ pub fn load_force(input: &RodInput, x: f64) -> (f64, f64) {
         input.external_force_n + input.load_stiffness_n_m * x,
         input.load_stiffness_n_m,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit() -> UnitCurve {
+        UnitCurve {
+            displacement_m3_rev: 9e-6,
+            pressure_knots_pa: vec![2e6, 10e6],
+            a: vec![1.40e-6, 1.33e-6],
+            b: vec![-2.4e-5, -2.3e-5],
+            a0: 1.40e-6,
+            c0: 0.007,
+            d0: 0.0,
+            d1: 0.0,
+        }
+    }
+
+    /// The speed map of a reversible pump inverts its flow both ways, and the flow is
+    /// continuous through zero speed and zero differential (no jump the Newton solve or the
+    /// position loop would chatter on).
+    #[test]
+    fn reversible_pump_flow_and_speed_agree_and_are_continuous() {
+        let u = unit();
+        for delta in [-8e6, -1e6, -1.0, 0.0, 1.0, 3e6, 9e6] {
+            for q in [-2e-4, -1e-5, 0.0, 1e-5, 2e-4] {
+                let w = reversible_speed(&u, q, delta);
+                let (back, _) = reversible_flow(&u, w, delta);
+                assert!((back - q).abs() < 1e-12, "Δ {delta}, q {q}: {back}");
+            }
+            let (below, _) = reversible_flow(&u, -1e-9, delta);
+            let (above, _) = reversible_flow(&u, 1e-9, delta);
+            assert!((above - below).abs() < 1e-14, "speed jump at Δ {delta}");
+        }
+        let (minus, _) = reversible_flow(&u, 10.0, -1e-3);
+        let (plus, _) = reversible_flow(&u, 10.0, 1e-3);
+        assert!((plus - minus).abs() < 1e-9, "differential jump: {minus} {plus}");
+    }
 }

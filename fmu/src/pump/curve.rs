@@ -73,7 +73,7 @@ impl UnitCurve {
         self.knot(&self.a, p).0
     }
 
-    fn da_dp(&self, p: f64) -> f64 {
+    pub fn da_dp(&self, p: f64) -> f64 {
         let p0 = self.pressure_knots_pa[0];
         if p < p0 {
             return if p < 0.0 {
@@ -93,7 +93,7 @@ impl UnitCurve {
         self.knot(&self.b, p).0
     }
 
-    fn db_dp(&self, p: f64) -> f64 {
+    pub fn db_dp(&self, p: f64) -> f64 {
         let p0 = self.pressure_knots_pa[0];
         if p < p0 {
             return self.b[0] / p0;

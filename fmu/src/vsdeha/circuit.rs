@@ -201,8 +201,7 @@ impl Vsdeha {
         s.position_m = cs.position_m;
         s.velocity_m_s = cs.velocity_m_s;
         s.friction = cs.friction;
-        s.energy.compression_stored_change_j =
-            circuit.compression_energy(&cs) - s.initial_stored_j;
+        s.energy.compression_stored_change_j = circuit.compression_energy(&cs) - s.initial_stored_j;
         s.energy.drive = *s.drive.energy();
         result
     }

@@ -311,13 +311,7 @@ impl Vsdeha {
     /// therefore run the very same internal steps as one call of 10 ms.
     pub fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
         let h = self.config.step_s;
-        let ratio = dt / h;
-        let whole = ratio.round();
-        let (n, rest) = if (ratio - whole).abs() < 1e-9 {
-            (whole as usize, 0.0)
-        } else {
-            (ratio.floor() as usize, dt - ratio.floor() * h)
-        };
+        let (n, rest) = crate::actuator::internal_steps(dt, h);
         for _ in 0..n {
             self.internal_step(h, input)?;
         }

@@ -1,0 +1,481 @@
+//! The EHA of Appendix A (Table A1, §7.3): one fixed gear pump on the variable-speed motor,
+//! driven both ways, between the two lines of a symmetric cylinder; a pressurised reservoir
+//! refeeds the lines through two anti-cavitation check valves; two cross-port relief valves; a
+//! case drain. PI position control turns the error into a flow demand and the pump's flow map
+//! into the motor speed command (App. A). Composed from the shared components
+//! ([`crate::hydraulics::circuit`]), the same motor models as the VSDEHA.
+
+use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
+use crate::config::{MotorConfig, UnitsFile};
+use crate::control::position_controller::{PositionController, PositionControllerParams};
+use crate::energy::EnergyLedger;
+use crate::hydraulics::check_valve::CheckValve;
+use crate::hydraulics::circuit::{
+    reversible_speed, Circuit, CircuitState, Element, NodeVolume, PumpSource, Restriction,
+    Terminal, MAX_NODES,
+};
+use crate::hydraulics::cylinder::CylinderParams;
+use crate::hydraulics::friction::{LuGre, LuGreParams};
+use crate::hydraulics::relief_valve::ReliefValve;
+use crate::hydraulics::Fluid;
+use crate::motor::{Drive, MotorParams};
+use crate::pump::UnitCurve;
+use crate::ModelError;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EhaPumpConfig {
+    /// unit curves file, relative to resources/
+    pub units_file: String,
+    /// the measured unit whose curve is scaled to the EHA's displacement
+    pub unit: String,
+    /// displacement of the EHA pump, m³/rev (App. A: 9 cm³/rev)
+    pub displacement_m3_rev: f64,
+    /// case drain of the pump, laminar, m⁵/(N·s) (Table A1: 2.5e-12, to 0 Pa)
+    pub drain_m5_ns: f64,
+    /// shaft speed limit of the motor, rad/s (App. A: 0 to 167.55 rad/s, either direction)
+    pub max_speed_rad_s: f64,
+    /// pump and coupling inertia on the motor shaft, kg·m²
+    pub inertia_kg_m2: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EhaControlConfig {
+    /// App. A: PI 2.2 / 0.3 with the 5.33e-3 m²/s flow gain; no locker (tolerance 0)
+    pub position: PositionControllerParams,
+    pub sample_period_s: f64,
+}
+
+/// A whole EHA (`resources/eha/eha.toml`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EhaConfig {
+    pub name: String,
+    /// internal step, s
+    pub step_s: f64,
+    /// pressurised reservoir (Table A1: 1 MPa)
+    pub reservoir_pressure_pa: f64,
+    /// case drain pressure (Table A1: 0 Pa)
+    pub drain_pressure_pa: f64,
+    pub fluid: Fluid,
+    pub cylinder: CylinderParams,
+    /// line volume on each side, added to the cylinder's dead volume, m³
+    pub line_volume_m3: f64,
+    pub friction: LuGreParams,
+    pub pump: EhaPumpConfig,
+    pub anti_cavitation: CheckValve,
+    pub relief: ReliefValve,
+    pub control: EhaControlConfig,
+    pub motor: MotorConfig,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub surface: Option<SurfaceKinematics>,
+}
+
+impl EhaConfig {
+    pub fn load(path: &Path) -> Result<Self, ModelError> {
+        let cfg: EhaConfig = crate::config::read_toml(path)?;
+        cfg.validate().map_err(|m| ModelError::parse(path, m))?;
+        Ok(cfg)
+    }
+
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, v) in [
+            ("step_s", self.step_s),
+            ("fluid.bulk_modulus_pa", self.fluid.bulk_modulus_pa),
+            ("cylinder.area_extend_m2", self.cylinder.area_extend_m2),
+            ("cylinder.area_retract_m2", self.cylinder.area_retract_m2),
+            ("cylinder.stroke_m", self.cylinder.stroke_m),
+            ("cylinder.mass_kg", self.cylinder.mass_kg),
+            ("pump.displacement_m3_rev", self.pump.displacement_m3_rev),
+            ("pump.max_speed_rad_s", self.pump.max_speed_rad_s),
+            ("control.sample_period_s", self.control.sample_period_s),
+            (
+                "control.position.flow_gain_m2_s",
+                self.control.position.flow_gain_m2_s,
+            ),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("field '{name}' must be a positive number, got {v}"));
+            }
+        }
+        if self.step_s > 1e-3 {
+            return Err(format!(
+                "field 'step_s' = {} s is too coarse (at most 1e-3 s)",
+                self.step_s
+            ));
+        }
+        if self.motor.substeps == 0 {
+            return Err("field 'motor.substeps' must be at least 1".into());
+        }
+        Ok(())
+    }
+}
+
+/// Data loaded once: the pump's curve and the motor.
+#[derive(Debug, Clone)]
+pub struct EhaData {
+    pub unit: UnitCurve,
+    pub motor: MotorParams,
+}
+
+impl EhaData {
+    pub fn load(config: &EhaConfig, resources: &Path) -> Result<Self, ModelError> {
+        let units_path = resources.join(&config.pump.units_file);
+        let file: UnitsFile = crate::config::read_toml(&units_path)?;
+        let measured = file.units.get(&config.pump.unit).ok_or_else(|| {
+            ModelError::parse(
+                &units_path,
+                format!("no unit named '{}' (config pump.unit)", config.pump.unit),
+            )
+        })?;
+        let mut motor = MotorParams::load(&resources.join(&config.motor.dir))?;
+        motor.load_inertia_kg_m2 = config.pump.inertia_kg_m2;
+        motor.speed_reference_filter = config.motor.speed_reference_filter;
+        Ok(EhaData {
+            unit: measured.scaled_to(config.pump.displacement_m3_rev),
+            motor,
+        })
+    }
+}
+
+/// Everything that changes in time. Serialisable: an FMU state is this struct.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EhaState {
+    pub time_s: f64,
+    pub position_m: f64,
+    pub velocity_m_s: f64,
+    pub friction: LuGre,
+    /// line A, the extend side
+    pub pressure_a_pa: f64,
+    /// line B, the retract side
+    pub pressure_b_pa: f64,
+    pub drive: Drive,
+    pub controller: PositionController,
+    pub next_control_s: f64,
+    pub speed_command_rad_s: f64,
+    pub flow_demand_m3_s: f64,
+    pub pump_flow_m3_s: f64,
+    pub pump_torque_nm: f64,
+    pub electrical_power_w: f64,
+    pub energy: EnergyLedger,
+    pub initial_stored_j: f64,
+    pub newton_iterations_max: u32,
+    pub newton_retries: u64,
+}
+
+#[derive(Debug, Clone)]
+pub struct Eha {
+    pub config: EhaConfig,
+    pub circuit: Circuit,
+    pub unit: UnitCurve,
+    pub state: EhaState,
+}
+
+/// Nodes of the composition: line A (extend side), line B (retract side).
+const A: usize = 0;
+const B: usize = 1;
+/// Boundaries: the pressurised reservoir and the case drain.
+const RESERVOIR: usize = 0;
+const DRAIN: usize = 1;
+/// Ledger categories: anti-cavitation check valves; relief valves, drain and leakage.
+const LEDGER_CHECK: usize = 0;
+const LEDGER_RELIEF_OR_LEAK: usize = 1;
+
+/// The EHA circuit of Figure A2: the pump between the lines (positive speed pumps B → A, the
+/// rod extends), anti-cavitation check valves from the reservoir into each line, a relief valve
+/// each way across the lines, the pump's case drain split between its two ports, the
+/// cylinder's leakage between its sides.
+fn compose(c: &EhaConfig) -> Circuit {
+    let (a, b) = (Terminal::Node(A), Terminal::Node(B));
+    let (reservoir, drain) = (Terminal::Fixed(RESERVOIR), Terminal::Fixed(DRAIN));
+    let element = |from, to, restriction, ledger| Element {
+        from,
+        to,
+        restriction,
+        ledger,
+    };
+    let half_drain = Restriction::Laminar(0.5 * c.pump.drain_m5_ns);
+    let mut cylinder = c.cylinder;
+    cylinder.dead_volume_m3 += c.line_volume_m3;
+    Circuit {
+        volumes: vec![NodeVolume::CylinderExtend, NodeVolume::CylinderRetract],
+        boundary_pressures_pa: vec![c.reservoir_pressure_pa, c.drain_pressure_pa],
+        elements: vec![
+            element(
+                reservoir,
+                a,
+                Restriction::Check(c.anti_cavitation),
+                LEDGER_CHECK,
+            ),
+            element(
+                reservoir,
+                b,
+                Restriction::Check(c.anti_cavitation),
+                LEDGER_CHECK,
+            ),
+            element(a, b, Restriction::Relief(c.relief), LEDGER_RELIEF_OR_LEAK),
+            element(b, a, Restriction::Relief(c.relief), LEDGER_RELIEF_OR_LEAK),
+            element(a, drain, half_drain, LEDGER_RELIEF_OR_LEAK),
+            element(b, drain, half_drain, LEDGER_RELIEF_OR_LEAK),
+            element(
+                a,
+                b,
+                Restriction::Laminar(c.cylinder.leakage_m5_ns),
+                LEDGER_RELIEF_OR_LEAK,
+            ),
+        ],
+        pumps: vec![PumpSource::Reversible {
+            unit: 0,
+            a: B,
+            b: A,
+        }],
+        cylinder,
+        extend_node: A,
+        retract_node: B,
+        friction: c.friction,
+        density_kg_m3: c.fluid.density_kg_m3,
+        bulk_modulus_pa: c.fluid.bulk_modulus_pa,
+    }
+}
+
+impl Eha {
+    /// An EHA at rest at `x0_m`, the side that carries `f0_n` (positive: line A) pressurised
+    /// so the cylinder starts in equilibrium with its load, the other at reservoir pressure.
+    pub fn new(config: EhaConfig, data: &EhaData, x0_m: f64, f0_n: f64) -> Self {
+        let p_r = config.reservoir_pressure_pa;
+        let cyl = config.cylinder;
+        let (mut pa, mut pb) = (p_r, p_r);
+        if f0_n >= 0.0 {
+            pa = (f0_n + p_r * cyl.area_retract_m2) / cyl.area_extend_m2;
+        } else {
+            pb = (p_r * cyl.area_extend_m2 - f0_n) / cyl.area_retract_m2;
+        }
+        let state = EhaState {
+            time_s: 0.0,
+            position_m: x0_m,
+            velocity_m_s: 0.0,
+            friction: LuGre::default(),
+            pressure_a_pa: pa,
+            pressure_b_pa: pb,
+            drive: Drive::new(config.motor.model, &data.motor, 0.0),
+            controller: PositionController::default(),
+            next_control_s: 0.0,
+            speed_command_rad_s: 0.0,
+            flow_demand_m3_s: 0.0,
+            pump_flow_m3_s: 0.0,
+            pump_torque_nm: 0.0,
+            electrical_power_w: 0.0,
+            energy: EnergyLedger::default(),
+            initial_stored_j: 0.0,
+            newton_iterations_max: 0,
+            newton_retries: 0,
+        };
+        let mut eha = Eha {
+            circuit: compose(&config),
+            config,
+            unit: data.unit.clone(),
+            state,
+        };
+        eha.state.initial_stored_j = eha.circuit.compression_energy(&eha.circuit_state());
+        eha
+    }
+
+    fn circuit_state(&self) -> CircuitState {
+        let s = &self.state;
+        let mut pressures_pa = [0.0; MAX_NODES];
+        pressures_pa[A] = s.pressure_a_pa;
+        pressures_pa[B] = s.pressure_b_pa;
+        CircuitState {
+            pressures_pa,
+            position_m: s.position_m,
+            velocity_m_s: s.velocity_m_s,
+            friction: s.friction,
+        }
+    }
+
+    /// PI on the position error, flow gain, then the speed at which the pump delivers that
+    /// flow against the present line differential (App. A), within the motor's range.
+    fn control(&mut self, input: &RodInput) {
+        let c = &self.config.control;
+        let s = &mut self.state;
+        let demand = s.controller.step(
+            &c.position,
+            c.sample_period_s,
+            input.position_reference_m,
+            s.position_m,
+        );
+        s.flow_demand_m3_s = demand.flow_m3_s;
+        let omega = reversible_speed(
+            &self.unit,
+            demand.flow_m3_s,
+            s.pressure_a_pa - s.pressure_b_pa,
+        );
+        let max = self.config.pump.max_speed_rad_s;
+        s.speed_command_rad_s = omega.clamp(-max, max);
+    }
+
+    fn internal_step(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
+        if self.state.time_s + 1e-12 >= self.state.next_control_s {
+            self.control(input);
+            self.state.next_control_s += self.config.control.sample_period_s;
+        }
+        let s = &mut self.state;
+        let out = s.drive.step(
+            dt,
+            self.config.motor.substeps,
+            s.speed_command_rad_s,
+            s.pump_torque_nm,
+        );
+        s.electrical_power_w = out.electrical_power_w;
+        let omega = out.speed_rad_s;
+        let t0 = s.time_s;
+        let mut cs = self.circuit_state();
+        let (circuit, units) = (&self.circuit, std::slice::from_ref(&self.unit));
+        let s = &mut self.state;
+        let (e, stats, flow, torque) = (
+            &mut s.energy,
+            &mut s.newton_iterations_max,
+            &mut s.pump_flow_m3_s,
+            &mut s.pump_torque_nm,
+        );
+        let cyl = circuit.cylinder;
+        let mut book = |dt: f64, c: &CircuitState, forces: [f64; 3], iterations: u32| {
+            *stats = (*stats).max(iterations);
+            let w = circuit.powers(omega, units, &[], c);
+            *flow = w.pump_flow_m3_s[0];
+            *torque = w.pump_torque_nm;
+            let v = c.velocity_m_s;
+            e.dhp_hydraulic_j += w.pump_hydraulic_w * dt;
+            e.check_valve_loss_j += w.ledger_w[LEDGER_CHECK] * dt;
+            e.relief_and_leakage_loss_j += w.ledger_w[LEDGER_RELIEF_OR_LEAK] * dt;
+            e.return_line_exchange_j += (w.to_boundaries_w - w.drawn_by_pumps_w) * dt;
+            e.cylinder_hydraulic_j += w.cylinder_hydraulic_w * dt;
+            let [f_fric, f_load, f_stop] = forces;
+            e.friction_loss_j += f_fric * v * dt;
+            e.cylinder_mechanical_j += f_load * v * dt;
+            e.end_stop_j -= f_stop * v * dt;
+            e.kinetic_change_j = 0.5 * cyl.mass_kg * v * v;
+        };
+        let result = circuit.advance(
+            t0,
+            dt,
+            omega,
+            units,
+            &[],
+            input,
+            &mut cs,
+            &mut s.newton_retries,
+            &mut book,
+        );
+        s.pressure_a_pa = cs.pressures_pa[A];
+        s.pressure_b_pa = cs.pressures_pa[B];
+        s.position_m = cs.position_m;
+        s.velocity_m_s = cs.velocity_m_s;
+        s.friction = cs.friction;
+        s.energy.compression_stored_change_j = circuit.compression_energy(&cs) - s.initial_stored_j;
+        s.energy.drive = *s.drive.energy();
+        result?;
+        s.time_s = t0 + dt;
+        Ok(())
+    }
+
+    /// Advances by `dt` in internal steps of `config.step_s` ([`crate::actuator::internal_steps`]).
+    pub fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
+        let h = self.config.step_s;
+        let (n, rest) = crate::actuator::internal_steps(dt, h);
+        for _ in 0..n {
+            self.internal_step(h, input)?;
+        }
+        if rest > 1e-12 {
+            self.internal_step(rest, input)?;
+        }
+        Ok(())
+    }
+
+    pub fn speed_rad_s(&self) -> f64 {
+        self.state.drive.speed_rad_s()
+    }
+
+    /// Names of the signals [`Eha::signal_values`] gives, each with its SI unit.
+    pub fn signal_names(&self) -> Vec<String> {
+        [
+            "time_s",
+            "position_m",
+            "velocity_m_s",
+            "pressure_a_pa",
+            "pressure_b_pa",
+            "pump_speed_rad_s",
+            "speed_command_rad_s",
+            "flow_demand_m3_s",
+            "pump_flow_m3_s",
+            "pump_torque_nm",
+            "electrical_power_w",
+            "energy_electrical_j",
+            "energy_shaft_j",
+            "energy_pump_hydraulic_j",
+            "energy_cylinder_hydraulic_j",
+            "energy_cylinder_mechanical_j",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+    }
+
+    pub fn signal_values(&self, out: &mut Vec<f64>) {
+        let s = &self.state;
+        let e = &s.energy;
+        out.extend_from_slice(&[
+            s.time_s,
+            s.position_m,
+            s.velocity_m_s,
+            s.pressure_a_pa,
+            s.pressure_b_pa,
+            self.speed_rad_s(),
+            s.speed_command_rad_s,
+            s.flow_demand_m3_s,
+            s.pump_flow_m3_s,
+            s.pump_torque_nm,
+            s.electrical_power_w,
+            e.electrical_j(),
+            e.shaft_j(),
+            e.dhp_hydraulic_j,
+            e.cylinder_hydraulic_j,
+            e.cylinder_mechanical_j,
+        ]);
+    }
+}
+
+impl SurfaceActuator for Eha {
+    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
+        Eha::advance(self, dt, input)
+    }
+    fn time_s(&self) -> f64 {
+        self.state.time_s
+    }
+    fn set_time_s(&mut self, t: f64) {
+        self.state.time_s = t;
+        self.state.next_control_s = t;
+    }
+    fn rod_position_m(&self) -> f64 {
+        self.state.position_m
+    }
+    fn rod_velocity_m_s(&self) -> f64 {
+        self.state.velocity_m_s
+    }
+    fn electrical_power_w(&self) -> f64 {
+        self.state.electrical_power_w
+    }
+    /// Hydraulic input is the pump's output Δp·q (eq. 7.3 for one unit).
+    fn energies(&self) -> ActuatorEnergies {
+        let e = &self.state.energy;
+        ActuatorEnergies {
+            electrical_j: e.electrical_j(),
+            hydraulic_input_j: e.dhp_hydraulic_j,
+            mechanical_output_j: e.cylinder_mechanical_j,
+            balance_residual_j: e.residual_j(),
+        }
+    }
+}

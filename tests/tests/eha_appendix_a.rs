@@ -1,0 +1,174 @@
+//! The EHA of Appendix A against a 200 kN/m spring (§7.3, Table 7.3 EHA columns), run as
+//! `vsdeha bench --scenario resources/scenarios/eha-compare-eha.toml`. Thesis figures the model
+//! misses are `#[ignore]`d tests carrying our numbers.
+
+use std::sync::OnceLock;
+use vsdeha::bench::CaseResult;
+use vsdeha_tests::{rel, run_all};
+
+fn runs() -> &'static Vec<CaseResult> {
+    static R: OnceLock<Vec<CaseResult>> = OnceLock::new();
+    R.get_or_init(|| run_all("eha-compare-eha.toml"))
+}
+
+/// Table 7.3, EHA columns: electrical, shaft, pump hydraulic, cylinder hydraulic, cylinder
+/// mechanical, J, for steps 1–3.
+const TABLE_7_3: [[f64; 5]; 3] = [
+    [2896.0, 745.40, 355.00, 294.70, 250.10],
+    [1722.0, 113.30, 70.34, 62.14, 51.06],
+    [1183.0, 15.36, 6.13, 5.26, 2.34],
+];
+/// §7.3 settling times of the EHA, s.
+const SETTLING: [f64; 3] = [0.709, 0.508, 0.625];
+/// §7.3 mean electrical power while holding after steps 1–3, W.
+const HOLDING_W: [f64; 3] = [1166.0, 460.0, 420.0];
+/// §7.3 shaft-to-rod efficiency of the EHA.
+const SHAFT_TO_ROD: [f64; 3] = [0.33, 0.45, 0.15];
+
+fn stages(c: &CaseResult) -> [f64; 5] {
+    let e = &c.energy;
+    [
+        e.electrical_j(),
+        e.shaft_j(),
+        e.dhp_hydraulic_j,
+        e.cylinder_hydraulic_j,
+        e.cylinder_mechanical_j,
+    ]
+}
+
+fn column(c: &CaseResult, name: &str) -> Vec<f64> {
+    let k = c.columns.iter().position(|n| n == name).expect(name);
+    c.rows.iter().map(|r| r[k]).collect()
+}
+
+/// Mean electrical power over the last second, when every step is held (W).
+fn holding_power(c: &CaseResult) -> f64 {
+    let t = column(c, "time_s");
+    let p = column(c, "electrical_power_w");
+    let held: Vec<f64> = t
+        .iter()
+        .zip(&p)
+        .filter(|(t, _)| **t >= 2.0)
+        .map(|(_, p)| *p)
+        .collect();
+    held.iter().sum::<f64>() / held.len() as f64
+}
+
+/// What reaches the cylinder and the load, within 25 % of Table 7.3 for every step (measured:
+/// 288 / 63.2 / 5.6 J hydraulic, 264 / 52.0 / 2.5 J mechanical).
+#[test]
+fn cylinder_stages_within_25_percent_of_table_7_3() {
+    for (c, want) in runs().iter().zip(TABLE_7_3) {
+        let s = stages(c);
+        for k in [3, 4] {
+            assert!(
+                rel(s[k], want[k]) < 0.25,
+                "{}: stage {k}: {:.1} J vs {} J",
+                c.name,
+                s[k],
+                want[k]
+            );
+        }
+    }
+}
+
+/// The mechanical stage is the spring's ½·k·x²; no locker here, so the rod reaches the step.
+#[test]
+fn mechanical_output_is_the_spring_work() {
+    for c in runs() {
+        let x = c.steps[0].final_position_m;
+        let spring = 0.5 * 2.0e5 * x * x;
+        assert!(
+            rel(c.energy.cylinder_mechanical_j, spring) < 5e-3,
+            "{}",
+            c.name
+        );
+    }
+}
+
+#[test]
+fn energy_chain_decreases_stage_by_stage_and_closes() {
+    for c in runs() {
+        let s = stages(c);
+        for w in s.windows(2) {
+            assert!(w[0] > w[1], "{}: {s:?}", c.name);
+        }
+        assert!(
+            c.energy_balance_residual < 5e-3,
+            "{}: {:.2e}",
+            c.name,
+            c.energy_balance_residual
+        );
+    }
+}
+
+/// The EHA holds its load only by running the pump against its losses (§7.3): at the end of
+/// the hold the shaft turns, the loaded line carries the spring, and the pump delivers into it
+/// what it loses through the case drain (half of Table A1's 2.5e-12 m⁵/(N·s) at each port) and
+/// the cylinder leakage — up to the rod's last creep, hence the factor of 1.5 either way —
+/// while the pressure force equals the spring up to the piston's stiction.
+#[test]
+fn holding_the_spring_keeps_the_pump_turning() {
+    for c in runs() {
+        let last = |name: &str| *column(c, name).last().unwrap();
+        let (pa, pb) = (last("pressure_a_pa"), last("pressure_b_pa"));
+        let lost = 0.5 * 2.5e-12 * pa + 1.0e-14 * (pa - pb);
+        let (speed, flow, x) = (
+            last("pump_speed_rad_s"),
+            last("pump_flow_m3_s"),
+            last("position_m"),
+        );
+        assert!(speed > 1.0, "{}: {speed} rad/s", c.name);
+        assert!(
+            flow > lost / 1.5 && flow < lost * 1.5,
+            "{}: delivers {flow} m³/s, line A loses {lost}",
+            c.name
+        );
+        // the piston is at rest: pressure force and spring differ by no more than stiction
+        // (Table 6.10: 1364 N forwards)
+        let unbalanced = (pa - pb) * 2.372e-3 - 2.0e5 * x;
+        assert!(unbalanced.abs() <= 1364.15, "{}: {unbalanced} N", c.name);
+    }
+}
+
+#[test]
+#[ignore = "thesis target not reached: electrical 1826 / 1164 / 698 J (−37/−32/−41 %), shaft 759 / 266 / 34 J (+2/+135/+124 %), pump 373 / 88 / 10.3 J (+5/+25/+68 %); README, 'EHA against §7.3'"]
+fn every_stage_within_25_percent_of_table_7_3() {
+    for (c, want) in runs().iter().zip(TABLE_7_3) {
+        for (got, want) in stages(c).iter().zip(want) {
+            assert!(rel(*got, want) < 0.25, "{}: {got:.1} J vs {want} J", c.name);
+        }
+    }
+}
+
+#[test]
+#[ignore = "thesis target not reached: 0.96 / 0.85 / 0.89 s against 0.709 / 0.508 / 0.625 s"]
+fn settling_within_25_percent_of_section_7_3() {
+    for (c, want) in runs().iter().zip(SETTLING) {
+        let t = c.steps[0].settling_time_s.unwrap();
+        assert!(rel(t, want) < 0.25, "{}: {t} s vs {want} s", c.name);
+    }
+}
+
+#[test]
+#[ignore = "thesis target not reached: 421 / 310 / 220 W against 1166 / 460 / 420 W"]
+fn holding_power_within_25_percent_of_section_7_3() {
+    for (c, want) in runs().iter().zip(HOLDING_W) {
+        let p = holding_power(c);
+        assert!(rel(p, want) < 0.25, "{}: {p:.0} W vs {want} W", c.name);
+    }
+}
+
+#[test]
+#[ignore = "thesis target not reached: 35 / 20 / 7 % against 33 / 45 / 15 %"]
+fn shaft_to_rod_efficiency_as_section_7_3() {
+    for (c, want) in runs().iter().zip(SHAFT_TO_ROD) {
+        let s = stages(c);
+        let eta = s[4] / s[1];
+        assert!(
+            (eta - want).abs() < 0.25 * want,
+            "{}: {eta:.3} vs {want}",
+            c.name
+        );
+    }
+}
