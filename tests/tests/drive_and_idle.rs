@@ -37,3 +37,20 @@ fn idle_power_matches_section_7_2_2() {
         assert!(at_1mpa > at_0);
     }
 }
+
+/// §7.3: "even without torque, it is necessary an electric power between the range of 260 to
+/// 525 W, depending on the rotational frequency" — Annex B's lightest-load points, 264.1 W at
+/// 450 rpm and 0.385 N·m to 525.8 W at 1800 rpm and 0.419 N·m (both among the 28 points
+/// above). At the VSDEHA's 100 rpm idle, below Annex B's lowest measured speed, the dq drive
+/// at zero torque draws less than at the 450 rpm point, and more than nothing (printed).
+#[test]
+fn no_load_power_at_100_rpm_lies_below_annex_b_lowest_point() {
+    let p = MotorParams::load(&resources().join("motor")).unwrap();
+    let at_100 = dq_steady_state_input_w(&p, 100.0 * vsdeha::RPM, 0.0);
+    let at_450 = dq_steady_state_input_w(&p, 450.0 * vsdeha::RPM, 0.385);
+    let at_1800 = dq_steady_state_input_w(&p, 1800.0 * vsdeha::RPM, 0.419);
+    println!(
+        "dq drive: {at_100:.0} W at 100 rpm and 0 N·m, {at_450:.0} W at 450 rpm (Annex B 264.1), {at_1800:.0} W at 1800 rpm (Annex B 525.8)"
+    );
+    assert!(at_100 > 0.0 && at_100 < at_450 && at_450 < at_1800);
+}

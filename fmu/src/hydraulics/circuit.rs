@@ -519,6 +519,9 @@ mod tests {
         }
         let (minus, _) = reversible_flow(&u, 10.0, -1e-3);
         let (plus, _) = reversible_flow(&u, 10.0, 1e-3);
-        assert!((plus - minus).abs() < 1e-9, "differential jump: {minus} {plus}");
+        assert!(
+            (plus - minus).abs() < 1e-9,
+            "differential jump: {minus} {plus}"
+        );
     }
 }
