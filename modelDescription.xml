@@ -174,23 +174,23 @@
     <!-- index 36 --><ScalarVariable name="locker" valueReference="207" causality="output" variability="discrete" description="locker engaged: position error within its tolerance (thesis 5.5.6)">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 37 --><ScalarVariable name="kp" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="proportional gain of the position controller (the bench of thesis 7.1 uses 1)">
+    <!-- index 37 --><ScalarVariable name="pump_configuration" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="0: bench units 2.5/4/6 cm3/rev (thesis 6.1); 1: units 3/6 cm3/rev (thesis 7.3)">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 38 --><ScalarVariable name="kp" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="proportional gain of the position controller">
       <Real min="0.0" max="100.0" start="6.0"/>
     </ScalarVariable>
-    <!-- index 38 --><ScalarVariable name="ki" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="integral gain of the position controller (thesis 7.1: 0)">
+    <!-- index 39 --><ScalarVariable name="ki" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="integral gain of the position controller">
       <Real unit="1/s" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 39 --><ScalarVariable name="flow_gain" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="position error to flow demand (thesis 7.1: 4.66e-3)">
+    <!-- index 40 --><ScalarVariable name="flow_gain" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="position error to flow demand">
       <Real unit="m2/s" min="1e-6" max="1.0" start="0.00466"/>
     </ScalarVariable>
-    <!-- index 40 --><ScalarVariable name="load_mass" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="mass moved by the rod, surface inertia included">
+    <!-- index 41 --><ScalarVariable name="load_mass" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="mass moved by the rod, surface inertia included">
       <Real unit="kg" min="0.1" max="10000.0" start="27.0"/>
     </ScalarVariable>
-    <!-- index 41 --><ScalarVariable name="internal_step" valueReference="308" causality="parameter" variability="fixed" initial="exact" description="internal step of the hydraulic solve">
+    <!-- index 42 --><ScalarVariable name="internal_step" valueReference="308" causality="parameter" variability="fixed" initial="exact" description="internal step of the hydraulic solve">
       <Real unit="s" min="1e-5" max="0.001" start="0.0005"/>
-    </ScalarVariable>
-    <!-- index 42 --><ScalarVariable name="pump_configuration" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="0: bench units 2.5/4/6 cm3/rev (thesis 6.1); 1: units 3/6 cm3/rev (thesis 7.3)">
-      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <!-- index 43 --><ScalarVariable name="motor_model" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="0: 2nd-order speed response with Annex B loss tables; 1: Krause dq machine with IFOC, coupled">
       <Integer min="0" max="1" start="1"/>

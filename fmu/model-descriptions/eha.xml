@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha" guid="{3c9e5b71-0d2a-4f6b-8e14-7a5d2c9b6e03}" description="Electro-hydrostatic actuator of the VSDEHA thesis's Appendix A: one 9 cm3/rev gear pump on the variable-speed induction motor, driven both ways, symmetric cylinder, pressurised reservoir, PI position control through the pump's flow map" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha" guid="{3c9e5b71-0d2a-4f6b-8e14-7a5d2c9b6e04}" description="Electro-hydrostatic actuator of the VSDEHA thesis's Appendix A: one 9 cm3/rev gear pump on the variable-speed induction motor, driven both ways, symmetric cylinder, pressurised reservoir, PI position control through the pump's flow map" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -141,22 +141,22 @@
     <!-- index 25 --><ScalarVariable name="newton_retries" valueReference="100" causality="output" variability="discrete" description="hydraulic steps whose Newton solve did not converge at first and were retried in halves">
       <Integer/>
     </ScalarVariable>
-    <!-- index 26 --><ScalarVariable name="kp" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="proportional gain of the position controller (App. A: 2.2)">
+    <!-- index 26 --><ScalarVariable name="kp" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="proportional gain of the position controller">
       <Real min="0.0" max="100.0" start="2.2"/>
     </ScalarVariable>
-    <!-- index 27 --><ScalarVariable name="ki" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="integral gain of the position controller (App. A: 0.3)">
+    <!-- index 27 --><ScalarVariable name="ki" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="integral gain of the position controller">
       <Real unit="1/s" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <!-- index 28 --><ScalarVariable name="flow_gain" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="position error to flow demand (App. A: 5.33e-3)">
+    <!-- index 28 --><ScalarVariable name="flow_gain" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="position error to flow demand">
       <Real unit="m2/s" min="1e-6" max="1.0" start="0.00533"/>
     </ScalarVariable>
-    <!-- index 29 --><ScalarVariable name="load_mass" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="mass moved by the rod (Table A1: 100 kg)">
+    <!-- index 29 --><ScalarVariable name="load_mass" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="mass moved by the rod, surface inertia included">
       <Real unit="kg" min="0.1" max="10000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 30 --><ScalarVariable name="internal_step" valueReference="308" causality="parameter" variability="fixed" initial="exact" description="internal step of the hydraulic solve">
       <Real unit="s" min="1e-5" max="0.001" start="0.0005"/>
     </ScalarVariable>
-    <!-- index 31 --><ScalarVariable name="motor_model" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="0: 2nd-order speed response with Annex B loss tables; 1: Krause dq machine with IFOC, coupled">
+    <!-- index 31 --><ScalarVariable name="motor_model" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="0: 2nd-order speed response with Annex B loss tables; 1: Krause dq machine with IFOC, coupled">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
   </ModelVariables>

@@ -42,17 +42,28 @@ pub struct RodInput {
     pub load_stiffness_n_m: f64,
 }
 
-/// How an advance of `dt` divides into internal steps of `h`: whole steps and the length of a
-/// shorter last one (0 when `dt` is a whole number of steps). Ten advances of 1 ms therefore
-/// run the very same internal steps as one of 10 ms.
-pub fn internal_steps(dt: f64, h: f64) -> (usize, f64) {
+/// Runs an advance of `dt` as internal steps of exactly `h`, a length that is not a whole
+/// number of them ending with one shorter step. Ten advances of 1 ms therefore run the very
+/// same internal steps as one of 10 ms.
+pub fn in_internal_steps(
+    dt: f64,
+    h: f64,
+    mut step: impl FnMut(f64) -> Result<(), String>,
+) -> Result<(), String> {
     let ratio = dt / h;
     let whole = ratio.round();
-    if (ratio - whole).abs() < 1e-9 {
+    let (n, rest) = if (ratio - whole).abs() < 1e-9 {
         (whole as usize, 0.0)
     } else {
         (ratio.floor() as usize, dt - ratio.floor() * h)
+    };
+    for _ in 0..n {
+        step(h)?;
     }
+    if rest > 1e-12 {
+        step(rest)?;
+    }
+    Ok(())
 }
 
 /// The cumulative energies every architecture reports alike (J, since the start).

@@ -5,6 +5,7 @@
 //! is not closed by construction: every loss is computed from its own element (i²R, Δp·q,
 //! F·v …) and the stored energies from the state, so the residual measures the numerics.
 
+use crate::hydraulics::circuit::{Forces, Powers};
 use crate::motor::DriveEnergy;
 use serde::{Deserialize, Serialize};
 
@@ -39,7 +40,37 @@ pub struct EnergyLedger {
     pub kinetic_change_j: f64,
 }
 
+/// Where a restriction's loss is booked ([`crate::hydraulics::circuit::Element::ledger`]).
+pub mod category {
+    /// pump-unit outlet valves to the return line
+    pub const PUMP_VALVE: usize = 0;
+    /// unit check valves into the supply line
+    pub const UNIT_CHECK: usize = 1;
+    /// manifold supply, return and brake paths
+    pub const MANIFOLD: usize = 2;
+    /// relief valves, anti-cavitation valves, drains and leakage
+    pub const RELIEF_OR_LEAK: usize = 3;
+}
+
 impl EnergyLedger {
+    /// Books one accepted circuit (sub-)step of `dt`: the pump output, the restrictions' losses
+    /// by category, the exchange with the fixed-pressure boundaries, the cylinder's hydraulic
+    /// input, friction, load and end-stop work, and the kinetic energy of `mass_kg`.
+    pub fn book_circuit_step(&mut self, dt: f64, w: &Powers, forces: Forces, v: f64, mass_kg: f64) {
+        self.dhp_hydraulic_j += w.pump_hydraulic_w * dt;
+        self.pump_valve_loss_j += w.ledger_w[category::PUMP_VALVE] * dt;
+        self.check_valve_loss_j += w.ledger_w[category::UNIT_CHECK] * dt;
+        self.manifold_loss_j += w.ledger_w[category::MANIFOLD] * dt;
+        self.relief_and_leakage_loss_j += w.ledger_w[category::RELIEF_OR_LEAK] * dt;
+        self.return_line_exchange_j += (w.to_boundaries_w - w.drawn_by_pumps_w) * dt;
+        self.cylinder_hydraulic_j += w.cylinder_hydraulic_w * dt;
+        let [f_fric, f_load, f_stop] = forces;
+        self.friction_loss_j += f_fric * v * dt;
+        self.cylinder_mechanical_j += f_load * v * dt;
+        self.end_stop_j -= f_stop * v * dt;
+        self.kinetic_change_j = 0.5 * mass_kg * v * v;
+    }
+
     pub fn electrical_j(&self) -> f64 {
         self.drive.electrical_j
     }

@@ -25,6 +25,36 @@ pub fn run_all(name: &str) -> Vec<CaseResult> {
         .collect()
 }
 
+/// The five stage energies of Table 7.3 (eq. 7.1–7.5): electrical, shaft, pump hydraulic,
+/// cylinder hydraulic, cylinder mechanical, J.
+pub fn stages(c: &CaseResult) -> [f64; 5] {
+    let e = &c.energy;
+    [
+        e.electrical_j(),
+        e.shaft_j(),
+        e.dhp_hydraulic_j,
+        e.cylinder_hydraulic_j,
+        e.cylinder_mechanical_j,
+    ]
+}
+
+/// Every stage of the chain carries less than the one before, and the whole balance closes
+/// to 0.5 % of the electrical input.
+pub fn assert_energy_chain_decreases_and_closes(runs: &[CaseResult]) {
+    for c in runs {
+        let s = stages(c);
+        for w in s.windows(2) {
+            assert!(w[0] > w[1], "{}: {s:?}", c.name);
+        }
+        assert!(
+            c.energy_balance_residual < 5e-3,
+            "{}: {:.2e}",
+            c.name,
+            c.energy_balance_residual
+        );
+    }
+}
+
 pub fn config(name: &str) -> VsdehaConfig {
     VsdehaConfig::load(&resources().join("vsdeha").join(name)).expect("config loads")
 }

@@ -4,7 +4,7 @@
 
 use std::sync::OnceLock;
 use vsdeha::bench::CaseResult;
-use vsdeha_tests::{rel, run_all};
+use vsdeha_tests::{assert_energy_chain_decreases_and_closes, rel, run_all, stages};
 
 fn runs() -> &'static Vec<CaseResult> {
     static R: OnceLock<Vec<CaseResult>> = OnceLock::new();
@@ -24,17 +24,6 @@ const SETTLING: [f64; 3] = [0.709, 0.508, 0.625];
 const HOLDING_W: [f64; 3] = [1166.0, 460.0, 420.0];
 /// §7.3 shaft-to-rod efficiency of the EHA.
 const SHAFT_TO_ROD: [f64; 3] = [0.33, 0.45, 0.15];
-
-fn stages(c: &CaseResult) -> [f64; 5] {
-    let e = &c.energy;
-    [
-        e.electrical_j(),
-        e.shaft_j(),
-        e.dhp_hydraulic_j,
-        e.cylinder_hydraulic_j,
-        e.cylinder_mechanical_j,
-    ]
-}
 
 fn column(c: &CaseResult, name: &str) -> Vec<f64> {
     let k = c.columns.iter().position(|n| n == name).expect(name);
@@ -88,18 +77,7 @@ fn mechanical_output_is_the_spring_work() {
 
 #[test]
 fn energy_chain_decreases_stage_by_stage_and_closes() {
-    for c in runs() {
-        let s = stages(c);
-        for w in s.windows(2) {
-            assert!(w[0] > w[1], "{}: {s:?}", c.name);
-        }
-        assert!(
-            c.energy_balance_residual < 5e-3,
-            "{}: {:.2e}",
-            c.name,
-            c.energy_balance_residual
-        );
-    }
+    assert_energy_chain_decreases_and_closes(runs());
 }
 
 /// The EHA holds its load only by running the pump against its losses (§7.3): at the end of

@@ -2,7 +2,7 @@
 
 use std::sync::OnceLock;
 use vsdeha::bench::CaseResult;
-use vsdeha_tests::{rel, run_all};
+use vsdeha_tests::{assert_energy_chain_decreases_and_closes, rel, run_all, stages};
 
 fn runs() -> &'static Vec<CaseResult> {
     static R: OnceLock<Vec<CaseResult>> = OnceLock::new();
@@ -18,17 +18,6 @@ const TABLE_7_3: [[f64; 5]; 3] = [
 ];
 /// §7.3 settling times of the VSDEHA, s.
 const SETTLING: [f64; 3] = [0.706, 0.649, 0.634];
-
-fn stages(c: &CaseResult) -> [f64; 5] {
-    let e = &c.energy;
-    [
-        e.electrical_j(),
-        e.shaft_j(),
-        e.dhp_hydraulic_j,
-        e.cylinder_hydraulic_j,
-        e.cylinder_mechanical_j,
-    ]
-}
 
 /// The mechanical stage is the work stored in the spring, ½·k·x² at the position the rod ends
 /// at (the locker stops it up to 1 mm short, so 46 J rather than the 50.6 J of a full 0.0225 m;
@@ -49,18 +38,7 @@ fn mechanical_output_is_the_spring_work() {
 
 #[test]
 fn energy_chain_decreases_stage_by_stage_and_closes() {
-    for c in runs() {
-        let s = stages(c);
-        for w in s.windows(2) {
-            assert!(w[0] > w[1], "{}: {s:?}", c.name);
-        }
-        assert!(
-            c.energy_balance_residual < 5e-3,
-            "{}: {:.2e}",
-            c.name,
-            c.energy_balance_residual
-        );
-    }
+    assert_energy_chain_decreases_and_closes(runs());
 }
 
 #[test]

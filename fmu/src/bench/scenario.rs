@@ -220,47 +220,33 @@ trait BenchRun {
     fn newton_iterations_max(&self) -> u32;
 }
 
-impl BenchRun for Vsdeha {
-    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
-        Vsdeha::advance(self, dt, input)
-    }
-    fn signal_names(&self) -> Vec<String> {
-        Vsdeha::signal_names(self)
-    }
-    fn signal_values(&self, out: &mut Vec<f64>) {
-        Vsdeha::signal_values(self, out)
-    }
-    fn position_m(&self) -> f64 {
-        self.state.position_m
-    }
-    fn ledger(&self) -> EnergyLedger {
-        self.state.energy
-    }
-    fn newton_iterations_max(&self) -> u32 {
-        self.state.newton_iterations_max
-    }
+/// Both architectures keep the same state fields for what the bench reads.
+macro_rules! bench_run {
+    ($t:ty) => {
+        impl BenchRun for $t {
+            fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
+                <$t>::advance(self, dt, input)
+            }
+            fn signal_names(&self) -> Vec<String> {
+                <$t>::signal_names(self)
+            }
+            fn signal_values(&self, out: &mut Vec<f64>) {
+                <$t>::signal_values(self, out)
+            }
+            fn position_m(&self) -> f64 {
+                self.state.position_m
+            }
+            fn ledger(&self) -> EnergyLedger {
+                self.state.energy
+            }
+            fn newton_iterations_max(&self) -> u32 {
+                self.state.newton_iterations_max
+            }
+        }
+    };
 }
-
-impl BenchRun for Eha {
-    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
-        Eha::advance(self, dt, input)
-    }
-    fn signal_names(&self) -> Vec<String> {
-        Eha::signal_names(self)
-    }
-    fn signal_values(&self, out: &mut Vec<f64>) {
-        Eha::signal_values(self, out)
-    }
-    fn position_m(&self) -> f64 {
-        self.state.position_m
-    }
-    fn ledger(&self) -> EnergyLedger {
-        self.state.energy
-    }
-    fn newton_iterations_max(&self) -> u32 {
-        self.state.newton_iterations_max
-    }
-}
+bench_run!(Vsdeha);
+bench_run!(Eha);
 
 /// The EHA configuration of one case (motor model and step; the rest is the VSDEHA's).
 pub fn eha_case_config(

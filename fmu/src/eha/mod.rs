@@ -8,11 +8,12 @@
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 use crate::config::{MotorConfig, UnitsFile};
 use crate::control::position_controller::{PositionController, PositionControllerParams};
+use crate::energy::category::RELIEF_OR_LEAK;
 use crate::energy::EnergyLedger;
 use crate::hydraulics::check_valve::CheckValve;
 use crate::hydraulics::circuit::{
-    reversible_speed, Circuit, CircuitState, Element, NodeVolume, PumpSource, Restriction,
-    Terminal, MAX_NODES,
+    reversible_speed, Circuit, CircuitState, Element, NodeVolume, Operating, PumpSource,
+    Restriction, Terminal, MAX_NODES,
 };
 use crate::hydraulics::cylinder::CylinderParams;
 use crate::hydraulics::friction::{LuGre, LuGreParams};
@@ -180,11 +181,9 @@ const B: usize = 1;
 /// Boundaries: the pressurised reservoir and the case drain.
 const RESERVOIR: usize = 0;
 const DRAIN: usize = 1;
-/// Ledger categories: anti-cavitation check valves; relief valves, drain and leakage.
-const LEDGER_CHECK: usize = 0;
-const LEDGER_RELIEF_OR_LEAK: usize = 1;
 
-/// The EHA circuit of Figure A2: the pump between the lines (positive speed pumps B → A, the
+/// The EHA circuit of Figure A2 (every restriction's loss booked, as the VSDEHA's relief,
+/// anti-cavitation and leakage, under [`RELIEF_OR_LEAK`]): the pump between the lines (positive speed pumps B → A, the
 /// rod extends), anti-cavitation check valves from the reservoir into each line, a relief valve
 /// each way across the lines, the pump's case drain split between its two ports, the
 /// cylinder's leakage between its sides.
@@ -208,23 +207,23 @@ fn compose(c: &EhaConfig) -> Circuit {
                 reservoir,
                 a,
                 Restriction::Check(c.anti_cavitation),
-                LEDGER_CHECK,
+                RELIEF_OR_LEAK,
             ),
             element(
                 reservoir,
                 b,
                 Restriction::Check(c.anti_cavitation),
-                LEDGER_CHECK,
+                RELIEF_OR_LEAK,
             ),
-            element(a, b, Restriction::Relief(c.relief), LEDGER_RELIEF_OR_LEAK),
-            element(b, a, Restriction::Relief(c.relief), LEDGER_RELIEF_OR_LEAK),
-            element(a, drain, half_drain, LEDGER_RELIEF_OR_LEAK),
-            element(b, drain, half_drain, LEDGER_RELIEF_OR_LEAK),
+            element(a, b, Restriction::Relief(c.relief), RELIEF_OR_LEAK),
+            element(b, a, Restriction::Relief(c.relief), RELIEF_OR_LEAK),
+            element(a, drain, half_drain, RELIEF_OR_LEAK),
+            element(b, drain, half_drain, RELIEF_OR_LEAK),
             element(
                 a,
                 b,
                 Restriction::Laminar(c.cylinder.leakage_m5_ns),
-                LEDGER_RELIEF_OR_LEAK,
+                RELIEF_OR_LEAK,
             ),
         ],
         pumps: vec![PumpSource::Reversible {
@@ -335,41 +334,27 @@ impl Eha {
         let mut cs = self.circuit_state();
         let (circuit, units) = (&self.circuit, std::slice::from_ref(&self.unit));
         let s = &mut self.state;
+        let op = Operating {
+            omega_rad_s: omega,
+            units,
+            banks: &[],
+            input,
+        };
         let (e, stats, flow, torque) = (
             &mut s.energy,
             &mut s.newton_iterations_max,
             &mut s.pump_flow_m3_s,
             &mut s.pump_torque_nm,
         );
-        let cyl = circuit.cylinder;
+        let mass = circuit.cylinder.mass_kg;
         let mut book = |dt: f64, c: &CircuitState, forces: [f64; 3], iterations: u32| {
             *stats = (*stats).max(iterations);
-            let w = circuit.powers(omega, units, &[], c);
+            let w = circuit.powers(&op, c);
             *flow = w.pump_flow_m3_s[0];
             *torque = w.pump_torque_nm;
-            let v = c.velocity_m_s;
-            e.dhp_hydraulic_j += w.pump_hydraulic_w * dt;
-            e.check_valve_loss_j += w.ledger_w[LEDGER_CHECK] * dt;
-            e.relief_and_leakage_loss_j += w.ledger_w[LEDGER_RELIEF_OR_LEAK] * dt;
-            e.return_line_exchange_j += (w.to_boundaries_w - w.drawn_by_pumps_w) * dt;
-            e.cylinder_hydraulic_j += w.cylinder_hydraulic_w * dt;
-            let [f_fric, f_load, f_stop] = forces;
-            e.friction_loss_j += f_fric * v * dt;
-            e.cylinder_mechanical_j += f_load * v * dt;
-            e.end_stop_j -= f_stop * v * dt;
-            e.kinetic_change_j = 0.5 * cyl.mass_kg * v * v;
+            e.book_circuit_step(dt, &w, forces, c.velocity_m_s, mass);
         };
-        let result = circuit.advance(
-            t0,
-            dt,
-            omega,
-            units,
-            &[],
-            input,
-            &mut cs,
-            &mut s.newton_retries,
-            &mut book,
-        );
+        let result = circuit.advance(t0, dt, &op, &mut cs, &mut s.newton_retries, &mut book, 0);
         s.pressure_a_pa = cs.pressures_pa[A];
         s.pressure_b_pa = cs.pressures_pa[B];
         s.position_m = cs.position_m;
@@ -382,17 +367,10 @@ impl Eha {
         Ok(())
     }
 
-    /// Advances by `dt` in internal steps of `config.step_s` ([`crate::actuator::internal_steps`]).
+    /// Advances by `dt` in internal steps of `config.step_s` ([`crate::actuator::in_internal_steps`]).
     pub fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
         let h = self.config.step_s;
-        let (n, rest) = crate::actuator::internal_steps(dt, h);
-        for _ in 0..n {
-            self.internal_step(h, input)?;
-        }
-        if rest > 1e-12 {
-            self.internal_step(rest, input)?;
-        }
-        Ok(())
+        crate::actuator::in_internal_steps(dt, h, |h| self.internal_step(h, input))
     }
 
     pub fn speed_rad_s(&self) -> f64 {

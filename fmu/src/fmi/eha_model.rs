@@ -3,14 +3,15 @@
 //! `resources/eha/eha.toml`: the parameters' start values are read from it.
 
 use super::model::{Causality::*, ModelInfo, Variable};
+use super::pump_driven::PumpDriven;
 use super::surface::{self, ActuatorModel, Parameters};
 use crate::actuator::SurfaceKinematics;
 use crate::eha::{Eha, EhaConfig, EhaData, EhaState};
-use crate::motor::MotorModelKind;
 use std::path::Path;
 
 /// The model's own value references (the common ones are in [`surface::vr`]).
 pub mod vr {
+    pub use crate::fmi::pump_driven::vr::*;
     pub use crate::fmi::surface::vr::*;
     pub const PRESSURE_A: u32 = 30;
     pub const PRESSURE_B: u32 = 31;
@@ -22,17 +23,11 @@ pub mod vr {
     pub const ENERGY_SHAFT: u32 = 37;
     pub const ENERGY_CYLINDER_HYDRAULIC: u32 = 38;
     pub const NEWTON_RETRIES: u32 = 100;
-    pub const KP: u32 = 304;
-    pub const KI: u32 = 305;
-    pub const FLOW_GAIN: u32 = 306;
-    pub const LOAD_MASS: u32 = 307;
-    pub const INTERNAL_STEP: u32 = 308;
-    pub const MOTOR_MODEL: u32 = 400;
 }
 
 pub static INFO: ModelInfo = surface::actuator_info(
     "eha",
-    "{3c9e5b71-0d2a-4f6b-8e14-7a5d2c9b6e03}",
+    "{3c9e5b71-0d2a-4f6b-8e14-7a5d2c9b6e04}",
     "Electro-hydrostatic actuator of the VSDEHA thesis's Appendix A: one 9 cm3/rev gear pump on the variable-speed induction motor, driven both ways, symmetric cylinder, pressurised reservoir, PI position control through the pump's flow map",
 );
 
@@ -44,6 +39,16 @@ pub const RESOURCES: &[&str] = &[
     "motor/annex_b_inverter_loss_vector.csv",
     "motor/annex_b_total_loss_vector.csv",
 ];
+
+/// The shared pump-driven parameters of an EHA configuration.
+fn pump_driven(c: &mut EhaConfig) -> PumpDriven<'_> {
+    PumpDriven {
+        position: &mut c.control.position,
+        mass_kg: &mut c.cylinder.mass_kg,
+        step_s: &mut c.step_s,
+        motor: &mut c.motor.model,
+    }
+}
 
 pub struct EhaModel {
     config: EhaConfig,
@@ -57,16 +62,7 @@ impl EhaModel {
     /// The EHA configuration the parameters describe.
     pub fn effective_config(&self, p: &Parameters) -> EhaConfig {
         let mut c = self.config.clone();
-        c.motor.model = if p.int(vr::MOTOR_MODEL) == 0 {
-            MotorModelKind::Reduced
-        } else {
-            MotorModelKind::Dq
-        };
-        c.control.position.kp = p.get(vr::KP);
-        c.control.position.ki_per_s = p.get(vr::KI);
-        c.control.position.flow_gain_m2_s = p.get(vr::FLOW_GAIN);
-        c.cylinder.mass_kg = p.get(vr::LOAD_MASS);
-        c.step_s = p.get(vr::INTERNAL_STEP);
+        pump_driven(&mut c).apply(p);
         c
     }
 }
@@ -99,11 +95,7 @@ impl ActuatorModel for EhaModel {
 
     fn own_variables(&self) -> Vec<Variable> {
         let c = &self.config;
-        let motor = match c.motor.model {
-            MotorModelKind::Reduced => 0.0,
-            MotorModelKind::Dq => 1.0,
-        };
-        vec![
+        let mut vars = vec![
             Variable::real("pressure_a", vr::PRESSURE_A, Output, "Pa", "pressure of line A, the side that extends the rod").display("bar"),
             Variable::real("pressure_b", vr::PRESSURE_B, Output, "Pa", "pressure of line B, the side that retracts the rod").display("bar"),
             Variable::real("pump_speed", vr::PUMP_SPEED, Output, "rad/s", "shaft speed of motor and pump, positive extends").display("rpm"),
@@ -114,13 +106,9 @@ impl ActuatorModel for EhaModel {
             Variable::real("energy_shaft", vr::ENERGY_SHAFT, Output, "J", "cumulative shaft energy (eq. 7.2)"),
             Variable::real("energy_cylinder_hydraulic", vr::ENERGY_CYLINDER_HYDRAULIC, Output, "J", "cumulative hydraulic input of the cylinder (eq. 7.4)"),
             Variable::integer("newton_retries", vr::NEWTON_RETRIES, Output, "hydraulic steps whose Newton solve did not converge at first and were retried in halves"),
-            Variable::real("kp", vr::KP, Parameter, "", "proportional gain of the position controller (App. A: 2.2)").start(c.control.position.kp).range(0.0, 100.0),
-            Variable::real("ki", vr::KI, Parameter, "1/s", "integral gain of the position controller (App. A: 0.3)").start(c.control.position.ki_per_s).range(0.0, 100.0),
-            Variable::real("flow_gain", vr::FLOW_GAIN, Parameter, "m2/s", "position error to flow demand (App. A: 5.33e-3)").start(c.control.position.flow_gain_m2_s).range(1e-6, 1.0),
-            Variable::real("load_mass", vr::LOAD_MASS, Parameter, "kg", "mass moved by the rod (Table A1: 100 kg)").start(c.cylinder.mass_kg).range(0.1, 1.0e4),
-            Variable::real("internal_step", vr::INTERNAL_STEP, Parameter, "s", "internal step of the hydraulic solve").start(c.step_s).range(1.0e-5, 1.0e-3),
-            Variable::integer("motor_model", vr::MOTOR_MODEL, Parameter, "0: 2nd-order speed response with Annex B loss tables; 1: Krause dq machine with IFOC, coupled").start(motor).range(0.0, 1.0),
-        ]
+        ];
+        vars.extend(pump_driven(&mut c.clone()).variables());
+        vars
     }
 
     fn stroke_m(&self) -> f64 {

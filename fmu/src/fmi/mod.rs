@@ -18,6 +18,7 @@ pub mod ideal_model;
 pub mod instance;
 pub mod model;
 pub mod model_description;
+pub mod pump_driven;
 pub mod resource_uri;
 pub mod surface;
 pub mod vsdeha_model;

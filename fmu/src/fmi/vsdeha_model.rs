@@ -5,15 +5,16 @@
 //! from it. Change the GUID whenever the variable table changes.
 
 use super::model::{Causality::*, ModelInfo, Variable};
+use super::pump_driven::PumpDriven;
 use super::surface::{self, ActuatorModel, Parameters};
 use crate::actuator::SurfaceKinematics;
 use crate::config::VsdehaConfig;
-use crate::motor::MotorModelKind;
 use crate::vsdeha::{Vsdeha, VsdehaData, VsdehaState};
 use std::path::Path;
 
 /// The model's own value references (the common ones are in [`surface::vr`]).
 pub mod vr {
+    pub use crate::fmi::pump_driven::vr::*;
     pub use crate::fmi::surface::vr::*;
     pub const PRESSURE_EXTEND: u32 = 14;
     pub const PRESSURE_RETRACT: u32 = 15;
@@ -32,13 +33,7 @@ pub mod vr {
     pub const VALVE_BRAKE_RETRACT: u32 = 205;
     pub const ASSISTIVE_LOAD: u32 = 206;
     pub const LOCKER: u32 = 207;
-    pub const KP: u32 = 304;
-    pub const KI: u32 = 305;
-    pub const FLOW_GAIN: u32 = 306;
-    pub const LOAD_MASS: u32 = 307;
-    pub const INTERNAL_STEP: u32 = 308;
     pub const PUMP_CONFIGURATION: u32 = 400;
-    pub const MOTOR_MODEL: u32 = 401;
 }
 
 pub static INFO: ModelInfo = surface::actuator_info(
@@ -75,6 +70,16 @@ const PUMP_SETS: [(&[&str], &str); 2] = [
     (&["u_3", "p3_6"], "maps/pair_3_6"),
 ];
 
+/// The shared pump-driven parameters of a VSDEHA configuration.
+fn pump_driven(c: &mut VsdehaConfig) -> PumpDriven<'_> {
+    PumpDriven {
+        position: &mut c.control.position,
+        mass_kg: &mut c.cylinder.mass_kg,
+        step_s: &mut c.step_s,
+        motor: &mut c.motor.model,
+    }
+}
+
 /// The VSDEHA's configuration and the data of both pump configurations, loaded once.
 pub struct VsdehaModel {
     config: VsdehaConfig,
@@ -104,16 +109,7 @@ impl VsdehaModel {
     pub fn effective_config(&self, p: &Parameters) -> VsdehaConfig {
         let k = p.int(vr::PUMP_CONFIGURATION).clamp(0, 1) as usize;
         let mut c = Self::with_pump_set(&self.config, k);
-        c.motor.model = if p.int(vr::MOTOR_MODEL) == 0 {
-            MotorModelKind::Reduced
-        } else {
-            MotorModelKind::Dq
-        };
-        c.control.position.kp = p.get(vr::KP);
-        c.control.position.ki_per_s = p.get(vr::KI);
-        c.control.position.flow_gain_m2_s = p.get(vr::FLOW_GAIN);
-        c.cylinder.mass_kg = p.get(vr::LOAD_MASS);
-        c.step_s = p.get(vr::INTERNAL_STEP);
+        pump_driven(&mut c).apply(p);
         c
     }
 }
@@ -156,11 +152,7 @@ impl ActuatorModel for VsdehaModel {
     fn own_variables(&self) -> Vec<Variable> {
         let c = &self.config;
         let pump_set = Self::pump_set(c).unwrap_or(0);
-        let motor = match c.motor.model {
-            MotorModelKind::Reduced => 0,
-            MotorModelKind::Dq => 1,
-        };
-        vec![
+        let mut vars = vec![
         Variable::real("pressure_extend", vr::PRESSURE_EXTEND, Output, "Pa", "pressure of the chamber side that extends the rod").display("bar"),
         Variable::real("pressure_retract", vr::PRESSURE_RETRACT, Output, "Pa", "pressure of the chamber side that retracts the rod").display("bar"),
         Variable::real("pressure_supply", vr::PRESSURE_SUPPLY, Output, "Pa", "supply line pressure after the unit check valves").display("bar"),
@@ -182,14 +174,10 @@ impl ActuatorModel for VsdehaModel {
         Variable::boolean("assistive_load", vr::ASSISTIVE_LOAD, Output, "assistive-load block output (thesis 5.5.4)"),
         Variable::integer("newton_retries", vr::NEWTON_RETRIES, Output, "hydraulic steps whose Newton solve did not converge at first and were retried in halves"),
         Variable::boolean("locker", vr::LOCKER, Output, "locker engaged: position error within its tolerance (thesis 5.5.6)"),
-        Variable::real("kp", vr::KP, Parameter, "", "proportional gain of the position controller (the bench of thesis 7.1 uses 1)").start(c.control.position.kp).range(0.0, 100.0),
-        Variable::real("ki", vr::KI, Parameter, "1/s", "integral gain of the position controller (thesis 7.1: 0)").start(c.control.position.ki_per_s).range(0.0, 100.0),
-        Variable::real("flow_gain", vr::FLOW_GAIN, Parameter, "m2/s", "position error to flow demand (thesis 7.1: 4.66e-3)").start(c.control.position.flow_gain_m2_s).range(1e-6, 1.0),
-        Variable::real("load_mass", vr::LOAD_MASS, Parameter, "kg", "mass moved by the rod, surface inertia included").start(c.cylinder.mass_kg).range(0.1, 1.0e4),
-        Variable::real("internal_step", vr::INTERNAL_STEP, Parameter, "s", "internal step of the hydraulic solve").start(c.step_s).range(1.0e-5, 1.0e-3),
         Variable::integer("pump_configuration", vr::PUMP_CONFIGURATION, Parameter, "0: bench units 2.5/4/6 cm3/rev (thesis 6.1); 1: units 3/6 cm3/rev (thesis 7.3)").start(pump_set as f64).range(0.0, 1.0),
-        Variable::integer("motor_model", vr::MOTOR_MODEL, Parameter, "0: 2nd-order speed response with Annex B loss tables; 1: Krause dq machine with IFOC, coupled").start(motor as f64).range(0.0, 1.0),
-        ]
+        ];
+        vars.extend(pump_driven(&mut c.clone()).variables());
+        vars
     }
 
     fn stroke_m(&self) -> f64 {

@@ -114,6 +114,16 @@ pub struct CircuitState {
     pub friction: LuGre,
 }
 
+/// What a step runs at besides the circuit's state: the shaft speed, the pump units' curves,
+/// the valve banks (each valve with its present opening) and the load on the rod.
+#[derive(Clone, Copy)]
+pub struct Operating<'a> {
+    pub omega_rad_s: f64,
+    pub units: &'a [UnitCurve],
+    pub banks: &'a [&'a [SeatValve]],
+    pub input: &'a RodInput,
+}
+
 /// Friction, external load and end-stop force at the end of an accepted step, N.
 pub type Forces = [f64; 3];
 
@@ -236,17 +246,19 @@ impl Circuit {
     /// One implicit step of `dt` at shaft speed `omega`: on success `s` is moved to its end and
     /// the forces returned; on failure (Newton did not converge within `max_iterations`) `s` is
     /// untouched and the scaled residual returned.
-    #[allow(clippy::too_many_arguments)]
     pub fn step(
         &self,
         dt: f64,
-        omega: f64,
-        units: &[UnitCurve],
-        banks: &[&[SeatValve]],
-        input: &RodInput,
+        op: &Operating,
         s: &mut CircuitState,
         max_iterations: u32,
     ) -> Result<(Forces, u32), f64> {
+        let Operating {
+            omega_rad_s: omega,
+            units,
+            banks,
+            input,
+        } = *op;
         let n = self.n_nodes();
         let i_v = n;
         let nu = n + 1;
@@ -353,69 +365,30 @@ impl Circuit {
     /// more iterations), down to 1/64; failing that, the error names the time and the residual
     /// and `s` is left at the last accepted sub-step. `accept` is called after every accepted
     /// (sub-)step with its length, state, forces and Newton iterations; `retries` counts halvings.
+    /// `depth` is 0 for a first try.
     #[allow(clippy::too_many_arguments)]
     pub fn advance(
         &self,
         t0_s: f64,
         dt: f64,
-        omega: f64,
-        units: &[UnitCurve],
-        banks: &[&[SeatValve]],
-        input: &RodInput,
-        s: &mut CircuitState,
-        retries: &mut u64,
-        accept: &mut dyn FnMut(f64, &CircuitState, Forces, u32),
-    ) -> Result<(), String> {
-        self.advance_at(t0_s, dt, omega, units, banks, input, s, retries, accept, 0)
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn advance_at(
-        &self,
-        t0_s: f64,
-        dt: f64,
-        omega: f64,
-        units: &[UnitCurve],
-        banks: &[&[SeatValve]],
-        input: &RodInput,
+        op: &Operating,
         s: &mut CircuitState,
         retries: &mut u64,
         accept: &mut dyn FnMut(f64, &CircuitState, Forces, u32),
         depth: u32,
     ) -> Result<(), String> {
         let iterations = ITERATIONS[(depth > 0) as usize];
-        match self.step(dt, omega, units, banks, input, s, iterations) {
+        match self.step(dt, op, s, iterations) {
             Ok((forces, it)) => {
                 accept(dt, s, forces, it);
                 Ok(())
             }
             Err(_) if depth < MAX_RETRY_DEPTH => {
                 *retries += 1;
-                let h = 0.5 * dt;
-                self.advance_at(
-                    t0_s,
-                    h,
-                    omega,
-                    units,
-                    banks,
-                    input,
-                    s,
-                    retries,
-                    accept,
-                    depth + 1,
-                )?;
-                self.advance_at(
-                    t0_s,
-                    h,
-                    omega,
-                    units,
-                    banks,
-                    input,
-                    s,
-                    retries,
-                    accept,
-                    depth + 1,
-                )
+                for _ in 0..2 {
+                    self.advance(t0_s, 0.5 * dt, op, s, retries, accept, depth + 1)?;
+                }
+                Ok(())
             }
             Err(residual) => Err(format!(
                 "the hydraulic solve did not converge at t = {t0_s:.6} s even at a step of \
@@ -425,13 +398,8 @@ impl Circuit {
     }
 
     /// The power of every element at the accepted state `s`.
-    pub fn powers(
-        &self,
-        omega: f64,
-        units: &[UnitCurve],
-        banks: &[&[SeatValve]],
-        s: &CircuitState,
-    ) -> Powers {
+    pub fn powers(&self, op: &Operating, s: &CircuitState) -> Powers {
+        let (omega, units, banks) = (op.omega_rad_s, op.units, op.banks);
         let n = self.n_nodes();
         let nodes = &s.pressures_pa[..n];
         let mut w = Powers::default();

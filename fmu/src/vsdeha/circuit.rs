@@ -4,8 +4,13 @@
 //! its energy ledger.
 
 use super::*;
+use crate::energy::category::{MANIFOLD as LEDGER_MANIFOLD, PUMP_VALVE as LEDGER_PUMP_VALVE};
+use crate::energy::category::{
+    RELIEF_OR_LEAK as LEDGER_RELIEF_OR_LEAK, UNIT_CHECK as LEDGER_UNIT_CHECK,
+};
 use crate::hydraulics::circuit::{
-    Circuit, CircuitState, Element, NodeVolume, PumpSource, Restriction, Terminal, MAX_NODES,
+    Circuit, CircuitState, Element, NodeVolume, Operating, PumpSource, Restriction, Terminal,
+    MAX_NODES,
 };
 
 /// Indices of the manifold valves.
@@ -23,12 +28,6 @@ const MANIFOLD: usize = 1;
 /// Boundaries of fixed pressure: the pressurised return line and the pump suction.
 const TANK: usize = 0;
 const SUCTION: usize = 1;
-
-/// Energy-ledger categories of the restrictions.
-const LEDGER_PUMP_VALVE: usize = 0;
-const LEDGER_UNIT_CHECK: usize = 1;
-const LEDGER_MANIFOLD: usize = 2;
-const LEDGER_RELIEF_OR_LEAK: usize = 3;
 
 /// The composition for `n` pump units. Nodes: the unit outlets 0..n, the supply line n, the
 /// extend side n + 1, the retract side n + 2.
@@ -150,6 +149,12 @@ impl Vsdeha {
         let (circuit, units) = (&self.circuit, &self.units);
         let s = &mut self.state;
         let banks: [&[SeatValve]; 2] = [&s.pump_valves, &s.manifold_valves];
+        let op = Operating {
+            omega_rad_s: omega,
+            units,
+            banks: &banks,
+            input,
+        };
         let (e, stats, unit_flow, torque) = (
             &mut s.energy,
             (
@@ -160,38 +165,24 @@ impl Vsdeha {
             &mut s.unit_flow_m3_s,
             &mut s.pump_torque_nm,
         );
-        let cyl = circuit.cylinder;
+        let mass = circuit.cylinder.mass_kg;
         let mut book = |dt: f64, c: &CircuitState, forces: [f64; 3], iterations: u32| {
             *stats.0 = (*stats.0).max(iterations);
             *stats.1 += iterations as u64;
             *stats.2 += 1;
-            let w = circuit.powers(omega, units, &banks, c);
+            let w = circuit.powers(&op, c);
             unit_flow.copy_from_slice(&w.pump_flow_m3_s[..n]);
             *torque = w.pump_torque_nm;
-            let v = c.velocity_m_s;
-            e.dhp_hydraulic_j += w.pump_hydraulic_w * dt;
-            e.pump_valve_loss_j += w.ledger_w[LEDGER_PUMP_VALVE] * dt;
-            e.check_valve_loss_j += w.ledger_w[LEDGER_UNIT_CHECK] * dt;
-            e.manifold_loss_j += w.ledger_w[LEDGER_MANIFOLD] * dt;
-            e.relief_and_leakage_loss_j += w.ledger_w[LEDGER_RELIEF_OR_LEAK] * dt;
-            e.return_line_exchange_j += (w.to_boundaries_w - w.drawn_by_pumps_w) * dt;
-            e.cylinder_hydraulic_j += w.cylinder_hydraulic_w * dt;
-            let [f_fric, f_load, f_stop] = forces;
-            e.friction_loss_j += f_fric * v * dt;
-            e.cylinder_mechanical_j += f_load * v * dt;
-            e.end_stop_j -= f_stop * v * dt;
-            e.kinetic_change_j = 0.5 * cyl.mass_kg * v * v;
+            e.book_circuit_step(dt, &w, forces, c.velocity_m_s, mass);
         };
         let result = circuit.advance(
             s.time_s,
             dt,
-            omega,
-            units,
-            &banks,
-            input,
+            &op,
             &mut cs,
             &mut s.newton_retries,
             &mut book,
+            0,
         );
         // the state at the end of the last accepted (sub-)step
         s.unit_pressure_pa.copy_from_slice(&cs.pressures_pa[..n]);

@@ -311,14 +311,7 @@ impl Vsdeha {
     /// therefore run the very same internal steps as one call of 10 ms.
     pub fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
         let h = self.config.step_s;
-        let (n, rest) = crate::actuator::internal_steps(dt, h);
-        for _ in 0..n {
-            self.internal_step(h, input)?;
-        }
-        if rest > 1e-12 {
-            self.internal_step(rest, input)?;
-        }
-        Ok(())
+        crate::actuator::in_internal_steps(dt, h, |h| self.internal_step(h, input))
     }
 
     pub fn speed_rad_s(&self) -> f64 {
