@@ -1,10 +1,14 @@
 //! Aerodynamic forces and moments of the delta-canard model, and the surface hinge moments.
 //!
-//! Coefficients (SPEC §7, per radian here): lift CL = CL0 + CLα·α + Σ CN_δ·δ; drag
-//! CD = CD0 + k·CL²; pitching Cm = Cm0 + Cmα·α + Cmq·q̂ + Σ Cm_δ·δ; rolling Cl = Clβ·β + Clp·p̂ +
-//! Clr·r̂ + inner elevons linear + outer elevons through the saturating table; yawing
-//! Cn = Cnβ·β + Cnr·r̂ + Cnp·p̂ + Σ Cn_δ·δ; side force CY = CYβ·β + CY_δr·δr. Right surfaces mirror
-//! the left ones' roll and yaw.
+//! ADMIRE 4.1's build-up on our tables ([`crate::tables`]), in body axes: the normal force CN
+//! (up), axial force CT (aft) and pitching moment Cm are the zero-deflection values at (Mach, α)
+//! plus, for each elevon pair and the canards, the increment of the pair's symmetric deflection
+//! (δl + δr)/2 and, for the elevons, of its antisymmetric deflection (δl − δr)/2 (drag of an
+//! aileron, roll, side force and yaw: nonlinear tables, so the roll saturates as ADMIRE's), plus
+//! the pitch-rate and α̇ terms. The lateral coefficients add β, p̂ and r̂ derivatives, the canards'
+//! antisymmetric deflection and the rudder. Lift and drag follow from CN and CT. Splitting a pair
+//! into symmetric and antisymmetric parts drops ADMIRE's coupling of aileron power to the
+//! symmetric deflection (its `crmda` term; README).
 
 use crate::data::AircraftData;
 use crate::surfaces::{Surface, Surfaces};
@@ -35,26 +39,14 @@ pub fn condition(
     }
 }
 
-fn roll_table(table: &[[f64; 2]], deflection_rad: f64) -> f64 {
-    let d = deflection_rad.abs().to_degrees();
-    let n = table.len();
-    let mut cl = table.last().map(|p| p[1]).unwrap_or(0.0);
-    for i in 0..n.saturating_sub(1) {
-        let (a, b) = (table[i], table[i + 1]);
-        if d <= b[0] {
-            cl = a[1] + (b[1] - a[1]) * (d - a[0]) / (b[0] - a[0]);
-            break;
-        }
-    }
-    cl * deflection_rad.signum()
-}
-
-/// Non-dimensional rates p·b/2V, q·c̄/2V, r·b/2V.
+/// Non-dimensional rates p·b/2V, q·c̄/2V, r·b/2V and α̇·c̄/2V.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct RateHats {
     pub p: f64,
     pub q: f64,
     pub r: f64,
+    /// α̇·c̄/2V
+    pub alpha_dot: f64,
 }
 
 /// The six coefficients: lift and drag in wind axes, side force, and the rolling, pitching and
@@ -71,58 +63,91 @@ pub struct Coefficients {
     pub Cn: f64,
 }
 
-/// The aerodynamics function: the coefficients at (α, β, rates, surfaces). Every force and
+/// The aerodynamics function: the coefficients at (Mach, α, β, rates, surfaces). Every force and
 /// moment the aircraft feels comes through here, and so does every derivative `vsdeha aircraft`
 /// reports.
 pub fn coefficients(
     data: &AircraftData,
+    mach: f64,
     alpha: f64,
     beta: f64,
     rates: &RateHats,
     d: &Surfaces,
 ) -> Coefficients {
     use Surface::*;
-    let a = &data.aero;
-    let (lc, rc) = (d.get(LeftCanard), d.get(RightCanard));
-    let (loe, lie, rie, roe) = (
-        d.get(LeftOuterElevon),
+    let t = &data.aero;
+    let g = t.point(mach, alpha);
+    let mut normal = t.zero_deflection.normal.at(&g)
+        + t.pitch_rate.normal.at(&g) * rates.q
+        + t.alpha_rate.normal.at(&g) * rates.alpha_dot;
+    let mut axial = t.zero_deflection.axial.at(&g);
+    let mut pitch = t.zero_deflection.pitch.at(&g)
+        + t.pitch_rate.pitch.at(&g) * rates.q
+        + t.alpha_rate.pitch.at(&g) * rates.alpha_dot;
+    let lateral = |s: &crate::tables::Sideslip, x: f64| {
+        (
+            s.side_per_rad.at(&g) * x,
+            s.roll_per_rad.at(&g) * x,
+            s.yaw_per_rad.at(&g) * x,
+        )
+    };
+    let (mut side, mut roll, mut yaw) = lateral(&t.sideslip, beta);
+    let (ys, ls, ns) = lateral(&t.rudder, d.get(Rudder));
+    side += ys + t.roll_rate.side.at(&g) * rates.p + t.yaw_rate.side.at(&g) * rates.r;
+    roll += ls + t.roll_rate.roll.at(&g) * rates.p + t.yaw_rate.roll.at(&g) * rates.r;
+    yaw += ns + t.roll_rate.yaw.at(&g) * rates.p + t.yaw_rate.yaw.at(&g) * rates.r;
+    let mut symmetric = |s: &crate::tables::Symmetric, l: f64, r: f64| {
+        let mean = 0.5 * (l + r);
+        normal += s.normal.at(&g, mean);
+        axial += s.axial.at(&g, mean);
+        pitch += s.pitch.at(&g, mean);
+    };
+    symmetric(
+        &t.inner_elevon.symmetric,
         d.get(LeftInnerElevon),
         d.get(RightInnerElevon),
+    );
+    symmetric(
+        &t.outer_elevon.symmetric,
+        d.get(LeftOuterElevon),
         d.get(RightOuterElevon),
     );
-    let rud = d.get(Rudder);
-    let sym = |s: &crate::data::SurfaceDerivatives, l: f64, r: f64| {
-        (s.cn_per_rad * (l + r), s.cm_per_rad * (l + r))
-    };
-    let (cn_c, cm_c) = sym(&a.canard, lc, rc);
-    let (cn_o, cm_o) = sym(&a.outer_elevon, loe, roe);
-    let (cn_i, cm_i) = sym(&a.inner_elevon, lie, rie);
-    let cl_lift = a.cl0 + a.cl_alpha_per_rad * alpha + cn_c + cn_o + cn_i;
+    symmetric(&t.canard.symmetric, d.get(LeftCanard), d.get(RightCanard));
+    for (pair, l, r) in [
+        (&t.inner_elevon, LeftInnerElevon, RightInnerElevon),
+        (&t.outer_elevon, LeftOuterElevon, RightOuterElevon),
+    ] {
+        let a = &pair.antisymmetric;
+        let half = 0.5 * (d.get(l) - d.get(r));
+        let (size, sign) = (half.abs(), half.signum());
+        axial += a.axial.at(&g, size);
+        side += sign * a.side.at(&g, size);
+        roll += sign * a.roll.at(&g, size);
+        yaw += sign * a.yaw.at(&g, size);
+    }
+    let canard_half = 0.5 * (d.get(LeftCanard) - d.get(RightCanard));
+    let (yc, lc, nc) = lateral(&t.canard.antisymmetric, canard_half);
+    side += yc;
+    roll += lc;
+    yaw += nc;
+    let (sa, ca) = alpha.sin_cos();
     Coefficients {
-        CL: cl_lift,
-        CD: a.cd0 + a.cd_induced_k * cl_lift * cl_lift,
-        CY: a.cy_beta_per_rad * beta + a.rudder.cy_per_rad * rud,
-        Cl: a.cl_beta_per_rad * beta
-            + a.cl_p * rates.p
-            + a.cl_r * rates.r
-            + a.inner_elevon.cl_per_rad * (lie - rie)
-            + roll_table(&a.outer_elevon_roll_table, 0.5 * (loe - roe))
-            + a.rudder.cl_per_rad * rud,
-        Cm: a.cm0 + a.cm_alpha_per_rad * alpha + a.cm_q * rates.q + cm_c + cm_o + cm_i,
-        Cn: a.cn_beta_per_rad * beta
-            + a.cn_r * rates.r
-            + a.cn_p * rates.p
-            + a.inner_elevon.cyaw_per_rad * (lie - rie)
-            + a.outer_elevon.cyaw_per_rad * (loe - roe)
-            + a.rudder.cyaw_per_rad * rud,
+        CL: normal * ca - axial * sa,
+        CD: normal * sa + axial * ca,
+        CY: side,
+        Cl: roll,
+        Cm: pitch,
+        Cn: yaw,
     }
 }
 
-/// Aerodynamic force and moment in body axes at the CG, N and N·m.
+/// Aerodynamic force and moment in body axes at the CG, N and N·m, at body rates `rate_body`
+/// and angle-of-attack rate `alpha_rate_rad_s`.
 pub fn forces(
     data: &AircraftData,
     fc: &FlightCondition,
     rate_body: &Vector3<f64>,
+    alpha_rate_rad_s: f64,
     d: &Surfaces,
 ) -> (Vector3<f64>, Vector3<f64>) {
     let g = &data.geometry;
@@ -131,8 +156,9 @@ pub fn forces(
         p: rate_body.x * g.span_m / (2.0 * v),
         q: rate_body.y * g.mean_chord_m / (2.0 * v),
         r: rate_body.z * g.span_m / (2.0 * v),
+        alpha_dot: alpha_rate_rad_s * g.mean_chord_m / (2.0 * v),
     };
-    let c = coefficients(data, fc.alpha_rad, fc.beta_rad, &rates, d);
+    let c = coefficients(data, fc.mach, fc.alpha_rad, fc.beta_rad, &rates, d);
     let qs = fc.dynamic_pressure_pa * g.wing_area_m2;
     let (lift, drag) = (qs * c.CL, qs * c.CD);
     let (sa, ca) = fc.alpha_rad.sin_cos();

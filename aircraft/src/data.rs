@@ -1,5 +1,7 @@
-//! Aircraft data file (`resources/aircraft/admire.toml`): every number with its unit in its name.
+//! Aircraft data file (`resources/aircraft/admire.toml`): every number with its unit in its name;
+//! the aerodynamic tables in their own file (`admire-aero.toml`, [`crate::tables`]).
 
+use crate::tables::AeroTables;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -19,47 +21,6 @@ pub struct Geometry {
     pub wing_area_m2: f64,
     pub span_m: f64,
     pub mean_chord_m: f64,
-}
-
-/// Force and moment derivatives of one surface, per radian of its own deflection (left
-/// surfaces; the right ones mirror Cl, Cn and CY).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SurfaceDerivatives {
-    pub cn_per_rad: f64,
-    pub cm_per_rad: f64,
-    pub cl_per_rad: f64,
-    pub cyaw_per_rad: f64,
-    #[serde(default)]
-    pub cy_per_rad: f64,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Aero {
-    /// normal-force (lift) coefficient: CL = cl0 + cl_alpha·α + Σ surface CN
-    pub cl0: f64,
-    pub cl_alpha_per_rad: f64,
-    pub cd0: f64,
-    /// induced drag factor: CD = cd0 + k·CL²
-    pub cd_induced_k: f64,
-    pub cm0: f64,
-    pub cm_alpha_per_rad: f64,
-    /// pitch damping per q·c̄/2V
-    pub cm_q: f64,
-    pub cy_beta_per_rad: f64,
-    pub cl_beta_per_rad: f64,
-    pub cl_p: f64,
-    pub cl_r: f64,
-    pub cn_beta_per_rad: f64,
-    pub cn_r: f64,
-    pub cn_p: f64,
-    pub canard: SurfaceDerivatives,
-    pub outer_elevon: SurfaceDerivatives,
-    pub inner_elevon: SurfaceDerivatives,
-    pub rudder: SurfaceDerivatives,
-    /// roll moment of antisymmetric outer elevons, saturating: [deflection deg, Cl] (SPEC §7)
-    pub outer_elevon_roll_table: Vec<[f64; 2]>,
 }
 
 /// Surface limits and hinge-moment model Ch = ch0 + ch_alpha·α + ch_delta·δ; the hinge moment
@@ -109,22 +70,40 @@ pub struct AircraftData {
     pub name: String,
     pub mass: MassData,
     pub geometry: Geometry,
-    pub aero: Aero,
+    /// the aerodynamic tables' file, relative to this file
+    pub aero_tables: String,
+    /// the tables themselves, read from `aero_tables`
+    #[serde(skip)]
+    pub aero: AeroTables,
     pub surfaces: SurfacesData,
     pub engine: EngineData,
     pub ideal_actuator: IdealActuatorData,
 }
 
+/// A TOML file into `T`; a parse error names the file and the line.
+fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    toml::from_str(&text).map_err(|e| {
+        let line = e
+            .span()
+            .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
+            .unwrap_or(0);
+        format!("{}: line {line}: {}", path.display(), e.message())
+    })
+}
+
 impl AircraftData {
     pub fn load(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        toml::from_str(&text).map_err(|e| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
-                .unwrap_or(0);
-            format!("{}: line {line}: {}", path.display(), e.message())
-        })
+        let mut data: AircraftData = read_toml(path)?;
+        let tables = path
+            .parent()
+            .unwrap_or(Path::new("."))
+            .join(&data.aero_tables);
+        data.aero = read_toml(&tables)?;
+        data.aero
+            .check()
+            .map_err(|e| format!("{}: {e}", tables.display()))?;
+        Ok(data)
     }
 
     pub fn surface(&self, s: crate::Surface) -> &SurfaceData {

@@ -42,6 +42,12 @@ pub struct RateDerivatives {
     pub Cn_p: f64,
     pub Cn_r: f64,
     pub Cm_q: f64,
+    pub CY_p: f64,
+    pub CY_r: f64,
+    /// normal force per q·c̄/2V (ADMIRE's CN_q; here as lift)
+    pub CL_q: f64,
+    pub CL_alpha_dot: f64,
+    pub Cm_alpha_dot: f64,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -67,13 +73,14 @@ fn diff(plus: Coefficients, minus: Coefficients, h: f64) -> Coefficients {
     }
 }
 
-/// The coefficients and derivatives at angle of attack `alpha_rad`, β 0, zero rates and every
-/// surface at 0.
-pub fn point(data: &AircraftData, alpha_rad: f64) -> Point {
+/// The coefficients and derivatives at Mach `mach` and angle of attack `alpha_rad`, β 0, zero
+/// rates and every surface at 0.
+pub fn point(data: &AircraftData, mach: f64, alpha_rad: f64) -> Point {
     let zero = Surfaces::default();
     let rest = RateHats::default();
-    let at =
-        |beta: f64, rates: &RateHats, d: &Surfaces| coefficients(data, alpha_rad, beta, rates, d);
+    let at = |beta: f64, rates: &RateHats, d: &Surfaces| {
+        coefficients(data, mach, alpha_rad, beta, rates, d)
+    };
     let mut per_deg = BTreeMap::new();
     for s in Surface::ALL {
         if s == Surface::LeadingEdgeFlap {
@@ -124,6 +131,10 @@ pub fn point(data: &AircraftData, alpha_rad: f64) -> Point {
         r: h,
         ..RateHats::default()
     });
+    let alpha_dot = rate(|h| RateHats {
+        alpha_dot: h,
+        ..RateHats::default()
+    });
     Point {
         alpha_deg: alpha_rad.to_degrees(),
         static_coefficients: at(0.0, &rest, &zero),
@@ -139,6 +150,11 @@ pub fn point(data: &AircraftData, alpha_rad: f64) -> Point {
             Cn_p: p.Cn,
             Cn_r: r.Cn,
             Cm_q: q.Cm,
+            CY_p: p.CY,
+            CY_r: r.CY,
+            CL_q: q.CL,
+            CL_alpha_dot: alpha_dot.CL,
+            Cm_alpha_dot: alpha_dot.Cm,
         },
     }
 }

@@ -9,19 +9,24 @@ use crate::surfaces::{Surface, Surfaces};
 use crate::trim::Trim;
 use nalgebra::Vector3;
 
-/// Surface commands from symmetric (pitch), antisymmetric (roll) elevon and rudder deflections:
-/// elevons on the left get sym + anti, on the right sym − anti; canards −ratio·sym (trailing
-/// edge up where the elevons go down: both pitch the nose the same way).
-pub fn allocate(symmetric: f64, antisymmetric: f64, rudder: f64, canard_ratio: f64) -> Surfaces {
+/// Surface commands from the symmetric (pitch) and antisymmetric (roll) elevon deflections, the
+/// rudder and the canards: elevons on the left get sym + anti, on the right sym − anti.
+pub fn allocate(symmetric: f64, antisymmetric: f64, rudder: f64, canard: f64) -> Surfaces {
     let mut d = Surfaces::default();
     d.set(Surface::LeftOuterElevon, symmetric + antisymmetric);
     d.set(Surface::LeftInnerElevon, symmetric + antisymmetric);
     d.set(Surface::RightInnerElevon, symmetric - antisymmetric);
     d.set(Surface::RightOuterElevon, symmetric - antisymmetric);
-    d.set(Surface::LeftCanard, -canard_ratio * symmetric);
-    d.set(Surface::RightCanard, -canard_ratio * symmetric);
+    d.set(Surface::LeftCanard, canard);
+    d.set(Surface::RightCanard, canard);
     d.set(Surface::Rudder, rudder);
     d
+}
+
+/// The canards' share of a pitch command about trim: −ratio·Δsym, trailing edge up where the
+/// elevons go down (both pitch the nose the same way). At trim they stand at 0, as ADMIRE's.
+pub fn canard_command(elevon_increment: f64, canard_ratio: f64) -> f64 {
+    -canard_ratio * elevon_increment
 }
 
 /// Share of the load-factor command in the pitch channel: 0 below Mach 0.58, 1 above 0.62.
@@ -48,6 +53,7 @@ pub struct FlightControl {
     trim_surface: f64,
     k_alpha: f64,
     k_q: f64,
+    k_load_factor: f64,
     k_q_integral: f64,
     k_roll_integral: f64,
     k_roll_ff: f64,
@@ -78,7 +84,12 @@ pub fn linearise(data: &AircraftData, t: &Trim, canard_ratio: f64) -> Derivative
         Aircraft::loads(
             data,
             s,
-            &allocate(t.pitch_surface_rad + sym, anti, 0.0, canard_ratio),
+            &allocate(
+                t.pitch_surface_rad + sym,
+                anti,
+                0.0,
+                canard_command(sym, canard_ratio),
+            ),
             thrust,
         )
     };
@@ -123,7 +134,12 @@ impl FlightControl {
             trim_surface: t.pitch_surface_rad,
             k_alpha,
             k_q,
-            k_q_integral: 1.5 * k_q,
+            // the load-factor error's own proportional path (its pitch-rate equivalent g·Δn/V):
+            // the α and q feedback cannot carry it where k_q vanishes
+            k_load_factor: -zeta * wn / d.m_delta,
+            // the tracking integral scales with the control power, not with k_q: k_q vanishes
+            // where the airframe's own damping already meets ζ 0.7 (ADMIRE's data at M 0.8)
+            k_q_integral: -0.25 * wn * wn / d.m_delta,
             k_roll_integral: 0.3 * k_roll_ff,
             k_roll_ff,
             roll_integral: 0.0,
@@ -155,9 +171,8 @@ impl FlightControl {
         self.q_integral = (self.q_integral + tracking * dt).clamp(-0.5, 0.5);
         let sym = self.trim_surface
             + self.k_alpha * (obs.condition.alpha_rad - self.trim_alpha)
-            + self.k_q
-                * (q - (1.0 - w) * cmd.pitch_rate_rad_s
-                    + w * crate::G / v * (obs.load_factor - cmd.load_factor))
+            + self.k_q * (q - (1.0 - w) * cmd.pitch_rate_rad_s)
+            + self.k_load_factor * w * crate::G / v * (obs.load_factor - cmd.load_factor)
             + self.k_q_integral * self.q_integral;
         // roll: wind-axis roll rate by feed-forward through the roll damping (a stick step gives
         // an elevon step, as the −4.6° LOE command of thesis §7.4.1), trimmed by a slow integral
@@ -172,6 +187,7 @@ impl FlightControl {
         let rudder = self.k_yaw_rate * (rate_body.z - r_turn)
             - self.k_beta * obs.condition.beta_rad
             - self.k_beta_integral * self.beta_integral;
-        allocate(sym, anti, rudder, self.canard_ratio)
+        let canard = canard_command(sym - self.trim_surface, self.canard_ratio);
+        allocate(sym, anti, rudder, canard)
     }
 }

@@ -91,12 +91,7 @@ const OTHERS: [Surface; 3] = [Surface::LeftCanard, Surface::RightCanard, Surface
 
 impl Flight {
     pub fn new(data: AircraftData, scenario: RollTurn) -> Result<Self, String> {
-        let t = trim(
-            &data,
-            scenario.mach,
-            scenario.altitude_m,
-            scenario.canard_ratio,
-        )?;
+        let t = trim(&data, scenario.mach, scenario.altitude_m)?;
         let fcs = FlightControl::design(&data, &t, scenario.canard_ratio);
         let dt = scenario.step_s;
         let others = [OTHERS[0], OTHERS[1], OTHERS[2], Surface::LeadingEdgeFlap]

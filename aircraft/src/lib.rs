@@ -19,6 +19,7 @@ pub mod rigid_body;
 pub mod scenario;
 pub mod simulation;
 pub mod surfaces;
+pub mod tables;
 pub mod trim;
 
 pub use data::AircraftData;

@@ -73,8 +73,24 @@ impl Aircraft {
             air.density_kg_m3,
             air.speed_of_sound_m_s,
         );
-        let (mut f, m) = aero::forces(data, &fc, &s.rate_body_rad_s, d);
-        f.x += thrust_n;
+        // The α̇ terms need α̇ = (u·ẇ − w·u̇)/(u² + w²), which depends on the force they change;
+        // the force is linear in α̇, so one evaluation without and one per unit α̇ solve it
+        let w = &s.rate_body_rad_s;
+        let (f0, m0) = aero::forces(data, &fc, w, 0.0, d);
+        let (f1, m1) = aero::forces(data, &fc, w, 1.0, d);
+        let v = &s.velocity_body_m_s;
+        let mass = data.mass.mass_kg;
+        let gravity = s
+            .attitude
+            .inverse_transform_vector(&Vector3::new(0.0, 0.0, crate::G));
+        let thrust = Vector3::new(thrust_n, 0.0, 0.0);
+        let acceleration = (f0 + thrust) / mass + gravity - w.cross(v);
+        let per_alpha_rate = (f1 - f0) / mass;
+        let alpha_rate_of =
+            |a: &Vector3<f64>| (v.x * a.z - v.z * a.x) / (v.x * v.x + v.z * v.z).max(1.0);
+        let alpha_rate = alpha_rate_of(&acceleration) / (1.0 - alpha_rate_of(&per_alpha_rate));
+        let f = f0 + (f1 - f0) * alpha_rate + thrust;
+        let m = m0 + (m1 - m0) * alpha_rate;
         (f, m, fc)
     }
 

@@ -12,7 +12,7 @@ use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 #[derive(Debug, Clone, Copy)]
 pub struct Trim {
     pub alpha_rad: f64,
-    /// symmetric elevon deflection (canards follow the allocation), rad
+    /// symmetric elevon deflection (canards at 0, as ADMIRE trims), rad
     pub pitch_surface_rad: f64,
     pub throttle: f64,
     pub airspeed_m_s: f64,
@@ -32,16 +32,10 @@ fn level_state(alpha: f64, v: f64, altitude: f64) -> RigidState {
     }
 }
 
-fn residual(
-    data: &AircraftData,
-    x: &Vector3<f64>,
-    v: f64,
-    altitude: f64,
-    canard_ratio: f64,
-) -> Vector3<f64> {
+fn residual(data: &AircraftData, x: &Vector3<f64>, v: f64, altitude: f64) -> Vector3<f64> {
     let (alpha, de, throttle) = (x[0], x[1], x[2]);
     let s = level_state(alpha, v, altitude);
-    let d = allocate(de, 0.0, 0.0, canard_ratio);
+    let d = allocate(de, 0.0, 0.0, 0.0);
     let (f, m, fc) = Aircraft::loads(data, &s, &d, throttle * data.engine.max_thrust_n);
     let mg = data.mass.mass_kg * crate::G;
     let g_body = s
@@ -56,16 +50,11 @@ fn residual(
 }
 
 /// Trims at Mach `mach` and `altitude_m`; Newton's method on the three residuals.
-pub fn trim(
-    data: &AircraftData,
-    mach: f64,
-    altitude_m: f64,
-    canard_ratio: f64,
-) -> Result<Trim, String> {
+pub fn trim(data: &AircraftData, mach: f64, altitude_m: f64) -> Result<Trim, String> {
     let v = mach * isa(altitude_m).speed_of_sound_m_s;
     let mut x = Vector3::new(0.05, 0.0, 0.3);
     for _ in 0..50 {
-        let r = residual(data, &x, v, altitude_m, canard_ratio);
+        let r = residual(data, &x, v, altitude_m);
         if r.amax() < 1e-13 {
             break;
         }
@@ -74,15 +63,12 @@ pub fn trim(
             let mut xp = x;
             let h = 1e-7;
             xp[k] += h;
-            j.set_column(
-                k,
-                &((residual(data, &xp, v, altitude_m, canard_ratio) - r) / h),
-            );
+            j.set_column(k, &((residual(data, &xp, v, altitude_m) - r) / h));
         }
         let dx = j.lu().solve(&(-r)).ok_or("trim Jacobian is singular")?;
         x += dx;
     }
-    let r = residual(data, &x, v, altitude_m, canard_ratio);
+    let r = residual(data, &x, v, altitude_m);
     if r.amax() > 1e-9 || !(0.0..=1.0).contains(&x[2]) {
         return Err(format!(
             "no trim at M {mach}, {altitude_m} m: residual {r:?}, throttle {}",
@@ -96,7 +82,7 @@ pub fn trim(
         airspeed_m_s: v,
         altitude_m,
         state: level_state(x[0], v, altitude_m),
-        surfaces: allocate(x[1], 0.0, 0.0, canard_ratio),
+        surfaces: allocate(x[1], 0.0, 0.0, 0.0),
         residual: [r[0].abs(), r[1].abs(), r[2].abs()],
     })
 }

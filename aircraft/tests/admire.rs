@@ -114,7 +114,6 @@ fn close(ours: f64, admire: f64, floor: f64) -> bool {
 /// small values: 0.002 for the coefficients, 5e-5 per degree, 0.005 per rad of β, 0.01 per unit
 /// rate), with its sign.
 #[test]
-#[ignore = "miss: 120 of 203 values outside the tolerance; the model is one set of constant derivatives (issue 10)"]
 fn derivatives_match_admire_at_mach_0_5() {
     let d = data();
     let mut misses = Vec::new();
@@ -126,7 +125,7 @@ fn derivatives_match_admire_at_mach_0_5() {
         }
     };
     for (k, &alpha) in ALPHAS.iter().enumerate() {
-        let p = point(&d, alpha.to_radians());
+        let p = point(&d, 0.5, alpha.to_radians());
         let at = |s: &str| format!("α {alpha}° {s}");
         let c = p.static_coefficients;
         check(at("CL"), c.CL, CL[k], 0.002);
@@ -187,63 +186,68 @@ fn derivatives_match_admire_at_mach_0_5() {
     );
 }
 
-/// ADMIRE's trim table at M 0.5 / 1000 m (`fcsx0.h`, `fcsu0.h`): α 2.532°, all four elevons
-/// −0.441°, canards and rudder 0; within 0.3°. The thrust is held against the drag ADMIRE's data
-/// give at that trim, q·S·CD with CD(2.532°) = 0.0152: 10.8 kN, within 10 %.
+/// ADMIRE's trim tables at 1000 m (`fcsx0.h`, `fcsu0.h`; admire-4.1-data.md §9): α and the
+/// four (equal) elevons; canards and rudder at 0. Within 0.3°. The thrust is held against the
+/// drag ADMIRE's data give at ADMIRE's own trim, q·S·CD with CD = CN·sinα + CT·cosα evaluated
+/// through ADMIRE's build-up at that α and those elevons (cai 0, as its trim closes), within
+/// 10 %: 9508, 10276 and 23224 N.
+const ADMIRE_TRIMS: [(f64, f64, f64, f64); 3] = [
+    (0.3, 6.033, 1.157, 0.03732),
+    (0.5, 2.532, -0.441, 0.01452),
+    (0.8, 1.129, -1.054, 0.01282),
+];
+
 #[test]
-#[ignore = "miss: α 2.01°, elevons +0.77°, canards −0.38°, thrust 19.7 kN (ADMIRE 2.53°, −0.44°, 0°, 10.8 kN)"]
-fn trim_matches_admire_at_mach_0_5() {
+fn trim_matches_admire_at_mach_0_3_0_5_0_8() {
     let d = data();
-    let t = trim(&d, 0.5, 1000.0, 0.5).unwrap();
     let mut wrong = Vec::new();
-    if (t.alpha_rad.to_degrees() - 2.532).abs() > 0.3 {
-        wrong.push(format!("α {:.3}°", t.alpha_rad.to_degrees()));
-    }
-    for s in Surface::ALL {
-        let want = if Surface::ELEVONS.contains(&s) {
-            -0.441
-        } else {
-            0.0
-        };
-        let got = t.surfaces.get(s).to_degrees();
-        if (got - want).abs() > 0.3 {
-            wrong.push(format!("{} {got:.3}°", s.code()));
+    for (mach, alpha_deg, elevon_deg, cd) in ADMIRE_TRIMS {
+        let t = trim(&d, mach, 1000.0).unwrap();
+        assert!(
+            t.residual.iter().all(|r| *r < 1e-9),
+            "M {mach}: {:?}",
+            t.residual
+        );
+        if (t.alpha_rad.to_degrees() - alpha_deg).abs() > 0.3 {
+            wrong.push(format!("M {mach}: α {:.3}°", t.alpha_rad.to_degrees()));
         }
-    }
-    let thrust = t.throttle * d.engine.max_thrust_n;
-    let air = isa(1000.0);
-    let v = 0.5 * air.speed_of_sound_m_s;
-    let drag = 0.5 * air.density_kg_m3 * v * v * d.geometry.wing_area_m2 * 0.01524;
-    if (thrust - drag).abs() > 0.1 * drag {
-        wrong.push(format!("thrust {thrust:.0} N against {drag:.0} N"));
+        for s in Surface::ALL {
+            let want = if Surface::ELEVONS.contains(&s) {
+                elevon_deg
+            } else {
+                0.0
+            };
+            let got = t.surfaces.get(s).to_degrees();
+            if (got - want).abs() > 0.3 {
+                wrong.push(format!("M {mach}: {} {got:.3}°", s.code()));
+            }
+        }
+        let thrust = t.throttle * d.engine.max_thrust_n;
+        let air = isa(1000.0);
+        let v = mach * air.speed_of_sound_m_s;
+        let drag = 0.5 * air.density_kg_m3 * v * v * d.geometry.wing_area_m2 * cd;
+        if (thrust - drag).abs() > 0.1 * drag {
+            wrong.push(format!(
+                "M {mach}: thrust {thrust:.0} N against {drag:.0} N"
+            ));
+        }
     }
     assert!(wrong.is_empty(), "{wrong:?}");
 }
 
-/// Trims exist across the envelope the issue names: M 0.3, 0.5 and 0.8 at 1000 m.
-#[test]
-fn trims_at_mach_0_3_0_5_0_8() {
-    let d = data();
-    for m in [0.3, 0.5, 0.8] {
-        let t = trim(&d, m, 1000.0, 0.5).unwrap();
-        assert!(
-            t.residual.iter().all(|r| *r < 1e-9),
-            "M {m}: {:?}",
-            t.residual
-        );
-    }
-}
-
 /// The dimensional roll and pitch derivatives at the M 0.5 / 1000 m trim.
 fn dimensional(d: &AircraftData) -> (f64, f64, f64, f64) {
-    let t = trim(d, 0.5, 1000.0, 0.5).unwrap();
+    let t = trim(d, 0.5, 1000.0).unwrap();
     let air = isa(1000.0);
     let v = t.airspeed_m_s;
     let qs = 0.5 * air.density_kg_m3 * v * v * d.geometry.wing_area_m2;
     let (b, c) = (d.geometry.span_m, d.geometry.mean_chord_m);
-    let p = point(d, t.alpha_rad);
+    let p = point(d, 0.5, t.alpha_rad);
     let h = 0.5_f64.to_radians();
-    let (up, down) = (point(d, t.alpha_rad + h), point(d, t.alpha_rad - h));
+    let (up, down) = (
+        point(d, 0.5, t.alpha_rad + h),
+        point(d, 0.5, t.alpha_rad - h),
+    );
     let cl_alpha = (up.static_coefficients.CL - down.static_coefficients.CL) / (2.0 * h);
     let cm_alpha = (up.static_coefficients.Cm - down.static_coefficients.Cm) / (2.0 * h);
     let l_p = qs * b * p.rates.Cl_p * (b / (2.0 * v)) / d.mass.ixx_kg_m2;

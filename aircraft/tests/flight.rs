@@ -29,7 +29,7 @@ fn scenario(bank_deg: f64, duration: f64, hold_altitude: bool) -> RollTurn {
 
 #[test]
 fn trim_residuals_vanish() {
-    let t = trim(&data(), 0.5, 1000.0, 0.5).unwrap();
+    let t = trim(&data(), 0.5, 1000.0).unwrap();
     for r in t.residual {
         assert!(r < 1e-6, "{:?}", t.residual);
     }
@@ -44,7 +44,7 @@ fn trim_residuals_vanish() {
 #[test]
 fn without_flight_control_the_trimmed_aircraft_diverges_in_pitch() {
     let d = data();
-    let t = trim(&d, 0.5, 1000.0, 0.5).unwrap();
+    let t = trim(&d, 0.5, 1000.0).unwrap();
     let mut s = t.state;
     // a 0.1° nudge in angle of attack
     let v = t.airspeed_m_s;

@@ -22,9 +22,6 @@ pub struct AircraftArgs {
     /// angles of attack for the coefficients, deg (comma separated)
     #[arg(long, value_delimiter = ',', default_value = "0,2,4,6,8,10,12")]
     pub alpha: Vec<f64>,
-    /// canard deflection per symmetric elevon deflection (default: the roll-turn scenario's)
-    #[arg(long)]
-    pub canard_ratio: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -62,8 +59,7 @@ pub fn report(resources: &Path, a: &AircraftArgs) -> Result<serde_json::Value, S
     let scenario = RollTurn::load(&resources.join("scenarios/roll-turn.toml"))?;
     let path = resources.join(&scenario.aircraft);
     let data = AircraftData::load(&path)?;
-    let ratio = a.canard_ratio.unwrap_or(scenario.canard_ratio);
-    let t = trim(&data, a.mach, a.altitude, ratio)?;
+    let t = trim(&data, a.mach, a.altitude)?;
     let surfaces_deg = Surface::ALL
         .iter()
         .filter(|&&s| s != Surface::LeadingEdgeFlap)
@@ -83,7 +79,7 @@ pub fn report(resources: &Path, a: &AircraftArgs) -> Result<serde_json::Value, S
         points: a
             .alpha
             .iter()
-            .map(|deg| point(&data, deg.to_radians()))
+            .map(|deg| point(&data, a.mach, deg.to_radians()))
             .collect(),
     };
     serde_json::to_value(&report).map_err(|e| e.to_string())

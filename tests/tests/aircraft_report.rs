@@ -9,7 +9,6 @@ fn args(alpha: Vec<f64>) -> AircraftArgs {
         mach: 0.5,
         altitude: 1000.0,
         alpha,
-        canard_ratio: None,
     }
 }
 
@@ -50,17 +49,32 @@ fn the_report_has_the_trim_and_every_derivative() {
     }
 }
 
-/// The differences see the model's own derivatives: the lift slope between two points is the
-/// data file's CL_α, a left surface rolls and yaws opposite to its right twin, and the roll
+/// The report sees the model's own tables: at grid points (M 0.5; α 2° and 6°) its lift and
+/// pitching moment are the data file's normal and axial force turned into wind axes and its
+/// pitching moment; a left surface rolls and yaws opposite to its right twin, and the roll
 /// damping is negative (a stable roll mode).
 #[test]
 fn the_derivatives_are_the_models() {
     let r = report(&resources(), &args(vec![2.0, 6.0])).unwrap();
     let p = &r["points"];
-    let cl = |i: usize| p[i]["static"]["CL"].as_f64().unwrap();
     let data = aircraft::AircraftData::load(&resources().join("aircraft/admire.toml")).unwrap();
-    let slope = (cl(1) - cl(0)) / 4.0_f64.to_radians();
-    assert!((slope - data.aero.cl_alpha_per_rad).abs() < 1e-9, "{slope}");
+    let t = &data.aero;
+    let m = t.mach.iter().position(|&m| m == 0.5).unwrap();
+    for (i, alpha) in [2.0_f64, 6.0].into_iter().enumerate() {
+        let a = t.alpha_deg.iter().position(|&x| x == alpha).unwrap();
+        let (normal, axial) = (
+            t.zero_deflection.normal.values[m][a],
+            t.zero_deflection.axial.values[m][a],
+        );
+        let (sa, ca) = alpha.to_radians().sin_cos();
+        let cl = p[i]["static"]["CL"].as_f64().unwrap();
+        let cm = p[i]["static"]["Cm"].as_f64().unwrap();
+        assert!((cl - (normal * ca - axial * sa)).abs() < 1e-12, "CL {cl}");
+        assert!(
+            (cm - t.zero_deflection.pitch.values[m][a]).abs() < 1e-12,
+            "Cm {cm}"
+        );
+    }
     for (l, r_) in [("LOE", "ROE"), ("LIE", "RIE"), ("LC", "RC")] {
         for k in ["Cl", "Cn"] {
             let a = p[0]["per_deg"][l][k].as_f64().unwrap();
