@@ -14,6 +14,7 @@ pub mod derivatives;
 pub mod engine;
 pub mod fcs;
 pub mod flight;
+pub mod hinge;
 pub mod ideal_actuator;
 pub mod rigid_body;
 pub mod scenario;
