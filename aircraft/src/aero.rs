@@ -176,7 +176,8 @@ pub fn hinge_moments(data: &AircraftData, fc: &FlightCondition, d: &Surfaces) ->
     let mut h = Surfaces::default();
     for s in Surface::ALL {
         let sd = data.surface(s);
-        let ch = sd.ch0 + sd.ch_alpha_per_rad * fc.alpha_rad + sd.ch_delta_per_rad * d.get(s);
+        let (ch_alpha, ch_delta) = sd.hinge_slopes_at(fc.mach);
+        let ch = sd.ch0 + ch_alpha * fc.alpha_rad + ch_delta * d.get(s);
         h.set(s, -ch * fc.dynamic_pressure_pa * sd.area_m2 * sd.chord_m);
     }
     h

@@ -1,6 +1,8 @@
 //! Aircraft data file (`resources/aircraft/admire.toml`): every number with its unit in its name;
 //! the aerodynamic tables in their own file (`admire-aero.toml`, [`crate::tables`]).
 
+use crate::hinge::{DatcomCharts, WingPlanform};
+use crate::surface_hinge::{HingeSlopes, PlainFlap};
 use crate::tables::AeroTables;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -23,9 +25,10 @@ pub struct Geometry {
     pub mean_chord_m: f64,
 }
 
-/// Surface limits and hinge-moment model Ch = ch0 + ch_alpha·α + ch_delta·δ; the hinge moment
-/// opposing positive deflection is −Ch·q·S·c.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// Surface limits and hinge-moment model Ch = ch0 + C_hα·α + C_hδ·δ; the hinge moment opposing
+/// positive deflection is −Ch·q·S·c. C_hα and C_hδ come either from the DATCOM method on the
+/// surface's `plain_flap` geometry ([`crate::surface_hinge`]) or as the two constants.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SurfaceData {
     pub min_deg: f64,
@@ -34,8 +37,57 @@ pub struct SurfaceData {
     pub area_m2: f64,
     pub chord_m: f64,
     pub ch0: f64,
-    pub ch_alpha_per_rad: f64,
-    pub ch_delta_per_rad: f64,
+    pub ch_alpha_per_rad: Option<f64>,
+    pub ch_delta_per_rad: Option<f64>,
+    pub plain_flap: Option<PlainFlap>,
+    /// the DATCOM slopes over Mach, made at load from `plain_flap`
+    #[serde(skip)]
+    pub hinge_slopes: HingeSlopes,
+}
+
+impl SurfaceData {
+    /// (C_hα, C_hδ) per rad at `mach`.
+    pub fn hinge_slopes_at(&self, mach: f64) -> (f64, f64) {
+        match (self.ch_alpha_per_rad, self.ch_delta_per_rad) {
+            (Some(a), Some(d)) => (a, d),
+            _ => self.hinge_slopes.at(mach),
+        }
+    }
+
+    /// Exactly one hinge model, and a flap whose span and chord give the surface's area.
+    fn prepare_hinge(
+        &mut self,
+        name: &str,
+        charts: &DatcomCharts,
+        wing: &WingPlanform,
+    ) -> Result<(), String> {
+        match (
+            self.ch_alpha_per_rad,
+            self.ch_delta_per_rad,
+            &self.plain_flap,
+        ) {
+            (Some(_), Some(_), None) => Ok(()),
+            (None, None, Some(flap)) => {
+                let span = flap.outboard_station_m - flap.inboard_station_m;
+                if !((self.chord_m * span - self.area_m2).abs() <= 0.01 * self.area_m2) {
+                    return Err(format!(
+                        "surfaces.{name}: plain_flap spans {span} m at chord {} m, {:.4} m², \
+                         against area_m2 {}",
+                        self.chord_m,
+                        self.chord_m * span,
+                        self.area_m2
+                    ));
+                }
+                self.hinge_slopes = HingeSlopes::tabulate(flap, charts, wing, self.chord_m)
+                    .map_err(|e| format!("surfaces.{name}.plain_flap: {e}"))?;
+                Ok(())
+            }
+            _ => Err(format!(
+                "surfaces.{name}: give either ch_alpha_per_rad and ch_delta_per_rad, or a \
+                 plain_flap table for the DATCOM method, not both or neither"
+            )),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -75,6 +127,13 @@ pub struct AircraftData {
     /// the tables themselves, read from `aero_tables`
     #[serde(skip)]
     pub aero: AeroTables,
+    /// the DATCOM hinge-moment charts' file, relative to this file
+    pub hinge_charts: String,
+    /// the charts, read from `hinge_charts`
+    #[serde(skip)]
+    pub charts: Option<DatcomCharts>,
+    /// the wing as one trapezoid, for the hinge-moment method
+    pub wing_planform: WingPlanform,
     pub surfaces: SurfacesData,
     pub engine: EngineData,
     pub ideal_actuator: IdealActuatorData,
@@ -95,15 +154,48 @@ fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
 impl AircraftData {
     pub fn load(path: &Path) -> Result<Self, String> {
         let mut data: AircraftData = read_toml(path)?;
-        let tables = path
-            .parent()
-            .unwrap_or(Path::new("."))
-            .join(&data.aero_tables);
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let tables = dir.join(&data.aero_tables);
         data.aero = read_toml(&tables)?;
         data.aero
             .check()
             .map_err(|e| format!("{}: {e}", tables.display()))?;
+        let charts = DatcomCharts::load(&dir.join(&data.hinge_charts))?;
+        let in_file = |e: String| format!("{}: {e}", path.display());
+        data.check_planform().map_err(in_file)?;
+        let wing = data.wing_planform;
+        let s = &mut data.surfaces;
+        for (name, surface) in [
+            ("canard", &mut s.canard),
+            ("inner_elevon", &mut s.inner_elevon),
+            ("outer_elevon", &mut s.outer_elevon),
+            ("rudder", &mut s.rudder),
+            ("leading_edge_flap", &mut s.leading_edge_flap),
+        ] {
+            surface
+                .prepare_hinge(name, &charts, &wing)
+                .map_err(in_file)?;
+        }
+        data.charts = Some(charts);
         Ok(data)
+    }
+
+    /// The trapezoid has the reference geometry's area, span and mean chord (within 0.5 %).
+    fn check_planform(&self) -> Result<(), String> {
+        let (w, g) = (&self.wing_planform, &self.geometry);
+        w.check()?;
+        for (what, planform, reference) in [
+            ("area", w.area_m2(), g.wing_area_m2),
+            ("span", w.span_m, g.span_m),
+            ("mean chord", w.mean_chord_m(), g.mean_chord_m),
+        ] {
+            if !((planform - reference).abs() <= 0.005 * reference) {
+                return Err(format!(
+                    "wing_planform: its {what} {planform:.4} differs from the geometry's {reference}"
+                ));
+            }
+        }
+        Ok(())
     }
 
     pub fn surface(&self, s: crate::Surface) -> &SurfaceData {

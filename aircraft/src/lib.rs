@@ -1,7 +1,8 @@
 //! An ADMIRE-like delta-canard fighter (public FOI ADMIRE 4.1 facts, SPEC §7) for actuator
-//! studies: six-degree-of-freedom rigid body, ISA atmosphere, engine with a lag, an
-//! aerodynamic model of our own from the public derivatives, surface hinge moments, a trim
-//! routine, and an ADMIRE-style flight-control system. Data in `resources/aircraft/*.toml`.
+//! studies: six-degree-of-freedom rigid body, ISA atmosphere, engine with a lag, ADMIRE 4.1's
+//! aerodynamic data as tables over Mach and α ([`tables`], [`aero`]), surface hinge moments by
+//! the USAF DATCOM method ([`hinge`], [`surface_hinge`]), a trim routine, and an ADMIRE-style
+//! flight-control system. Data in `resources/aircraft/*.toml`.
 
 // `!(x > 0.0)` is how NaN gets rejected along with the non-positive values, and index loops
 // over parallel arrays read better than zipped iterators here.
@@ -19,6 +20,7 @@ pub mod ideal_actuator;
 pub mod rigid_body;
 pub mod scenario;
 pub mod simulation;
+pub mod surface_hinge;
 pub mod surfaces;
 pub mod tables;
 pub mod trim;

@@ -35,11 +35,58 @@ struct TrimReport {
     surfaces_deg: BTreeMap<String, f64>,
 }
 
+/// A surface's hinge-moment slopes at the trim's Mach number, and for a DATCOM surface the
+/// method's intermediate values.
+#[derive(Serialize)]
+struct HingeReport {
+    method: &'static str,
+    ch_alpha_per_rad: f64,
+    ch_delta_per_rad: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    datcom: Option<aircraft::hinge::HingeDerivatives>,
+}
+
 #[derive(Serialize)]
 struct Report {
     aircraft: String,
     trim: TrimReport,
+    /// per surface type, at the trim's Mach number and 1000 m ISA's Reynolds number
+    hinge: BTreeMap<String, HingeReport>,
     points: Vec<Point>,
+}
+
+fn hinge_report(data: &AircraftData, mach: f64) -> Result<BTreeMap<String, HingeReport>, String> {
+    let s = &data.surfaces;
+    let mut out = BTreeMap::new();
+    for (name, surface) in [
+        ("canard", &s.canard),
+        ("inner_elevon", &s.inner_elevon),
+        ("outer_elevon", &s.outer_elevon),
+        ("rudder", &s.rudder),
+    ] {
+        let (ch_alpha_per_rad, ch_delta_per_rad) = surface.hinge_slopes_at(mach);
+        let datcom = match (&surface.plain_flap, &data.charts) {
+            (Some(flap), Some(charts)) => {
+                Some(flap.derivatives(charts, &data.wing_planform, surface.chord_m, mach)?)
+            }
+            _ => None,
+        };
+        let method = if datcom.is_some() {
+            "USAF DATCOM 6.1.3/6.1.6 plain flap"
+        } else {
+            "constants of the data file"
+        };
+        out.insert(
+            name.to_string(),
+            HingeReport {
+                method,
+                ch_alpha_per_rad,
+                ch_delta_per_rad,
+                datcom,
+            },
+        );
+    }
+    Ok(out)
 }
 
 pub fn run(resources: &Path, a: AircraftArgs) -> Result<(), String> {
@@ -76,6 +123,7 @@ pub fn report(resources: &Path, a: &AircraftArgs) -> Result<serde_json::Value, S
             throttle: t.throttle,
             surfaces_deg,
         },
+        hinge: hinge_report(&data, a.mach)?,
         points: a
             .alpha
             .iter()
