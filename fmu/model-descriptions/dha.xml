@@ -84,7 +84,7 @@
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
     <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
-      <Real unit="N.m" min="-26040.96" max="26040.96" start="0.0"/>
+      <Real unit="N.m" min="-44979.840000000004" max="44979.840000000004" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 --><ScalarVariable name="deflection" valueReference="10" causality="output" variability="continuous" description="surface deflection">
       <Real unit="rad" displayUnit="deg"/>
@@ -171,7 +171,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 31 --><ScalarVariable name="stiffness" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="force asked per metre of position error on top of the held load">
-      <Real unit="N/m" min="1.0" max="1000000000.0" start="1000000.0"/>
+      <Real unit="N/m" min="1.0" max="1000000000.0" start="2500000.0"/>
     </ScalarVariable>
     <!-- index 32 --><ScalarVariable name="damping" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="force taken off per m/s of rod velocity">
       <Real unit="N.s/m" min="0.0" max="10000000.0" start="0.0"/>

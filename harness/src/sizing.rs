@@ -59,6 +59,14 @@ fn check(
     }
 }
 
+/// The highest pressure every unit's curve is measured (or modelled) to, Pa.
+fn data_range_pa(units: &[UnitCurve]) -> f64 {
+    units
+        .iter()
+        .map(|x| x.pressure_knots_pa.last().copied().unwrap_or(0.0))
+        .fold(f64::INFINITY, f64::min)
+}
+
 fn units(resources: &Path, file: &str, names: &[String]) -> Result<Vec<UnitCurve>, String> {
     vsdeha::config::load_unit_curves(resources, file, names).map_err(|e| e.to_string())
 }
@@ -135,9 +143,9 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
     let dp_load = f_u / a_ext + p_r - deha.pump.suction_pressure_pa;
     checks.push(check(
         "deha",
-        "units' measured range (Tables 6.3–6.6) over the useful force's load pressure on A + C",
+        "units' data range over the useful force's load pressure on A + C",
         "Pa",
-        1.0e7,
+        data_range_pa(&u),
         dp_load,
     ));
     let q: f64 = u
@@ -180,9 +188,7 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
         "vsdeha",
         "units' data range over the useful force's load pressure",
         "Pa",
-        u.iter()
-            .map(|x| x.pressure_knots_pa.last().copied().unwrap_or(0.0))
-            .fold(f64::INFINITY, f64::min),
+        data_range_pa(&u),
         dp_load,
     ));
     let q: f64 = u.iter().map(|x| x.flow(w_max, dp_load).0).sum();

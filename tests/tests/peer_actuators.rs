@@ -257,9 +257,10 @@ fn sized_architectures_meet_the_elevon_duty() {
 }
 
 /// The VSDEHA and the EHA carry the thesis's §7.3 aircraft-class cylinder and the pumps the
-/// Ch. 4 method designs for the elevon (`design-dhp`: 1.2 / 4 / 11 and 16 cm³/rev). At the peak
-/// load they reach 1.37 and 1.35 times the elevon rate at their top speed (§7.3's 3 + 6 and
-/// 9 cm³/rev reached 0.65 and 0.67); their force capacity is 1.7–1.8 times the design force.
+/// Ch. 4 method designs for the elevon (`design-dhp`: 1.2 / 4 / 11 and 16 cm³/rev). At the
+/// useful force they reach 1.35 and 1.33 times the elevon rate at their top speed (§7.3's 3 + 6
+/// and 9 cm³/rev reached 0.65 and 0.67 of the older, smaller duty); their reliefs carry 1.03
+/// times the design force.
 #[test]
 fn vsdeha_and_eha_reach_the_elevon_rate_at_the_peak_load() {
     let s = vsdeha_harness::sizing::evaluate(&resources()).unwrap();
@@ -277,8 +278,8 @@ fn vsdeha_and_eha_reach_the_elevon_rate_at_the_peak_load() {
 }
 
 /// Holding, the DEHA's units keep turning at the fixed speed and vent through their open
-/// valves: the whole pump output (about 30 W at 1719 rpm) is lost in the vent valves, none reaches
-/// the cylinder.
+/// valves: the whole pump output is lost in the vent valves, none reaches the cylinder (at 2540 rpm
+/// this circulation is most of the DEHA's ~100 W average through the roll-turn).
 #[test]
 fn deha_holding_circulates_its_units_flow_through_the_vent_valves() {
     let mut a = deha();
