@@ -28,6 +28,17 @@ pub struct Check {
     pub meets: bool,
 }
 
+/// An architecture's force capacity at the rod (its smallest force check) as a hinge moment
+/// through the lever arm, against the duty's peak hinge moment.
+#[derive(Debug, Clone, Serialize)]
+pub struct HingeCapacity {
+    pub architecture: &'static str,
+    pub force_n: f64,
+    pub hinge_moment_nm: f64,
+    /// hinge_moment_nm ÷ the duty's peak hinge moment
+    pub over_peak: f64,
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct Sizing {
     pub duty: ElevonDuty,
@@ -39,6 +50,29 @@ pub struct Sizing {
     /// force at the maps' top speed (its units scaled alike), m³/rev
     pub vsdeha_required_displacement_m3_rev: f64,
     pub checks: Vec<Check>,
+    pub hinge_capacity: Vec<HingeCapacity>,
+}
+
+/// Each architecture's force capacity through the lever arm: the smallest of its checks in N.
+fn hinge_capacity(duty: &ElevonDuty, checks: &[Check]) -> Vec<HingeCapacity> {
+    let mut out: Vec<HingeCapacity> = Vec::new();
+    for c in checks.iter().filter(|c| c.unit == "N") {
+        match out.iter_mut().find(|h| h.architecture == c.architecture) {
+            Some(h) if h.force_n <= c.shipped => {}
+            Some(h) => h.force_n = c.shipped,
+            None => out.push(HingeCapacity {
+                architecture: c.architecture,
+                force_n: c.shipped,
+                hinge_moment_nm: 0.0,
+                over_peak: 0.0,
+            }),
+        }
+    }
+    for h in &mut out {
+        h.hinge_moment_nm = h.force_n * duty.lever_arm_m;
+        h.over_peak = h.hinge_moment_nm / duty.peak_hinge_moment_nm;
+    }
+    out
 }
 
 fn check(
@@ -233,6 +267,7 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
         sha_required_piston_area_m2: duty.sha_piston_area_m2(sha.supply_pressure_pa),
         deha_required_speed_rad_s: deha_speed_rad_s,
         vsdeha_required_displacement_m3_rev: vsdeha_displacement_m3_rev,
+        hinge_capacity: hinge_capacity(&duty, &checks),
         checks,
     })
 }
@@ -295,6 +330,16 @@ pub fn run(resources: &Path, json: bool) -> Result<(), String> {
             c.required,
             c.ratio,
             if c.meets { "" } else { "  short" }
+        );
+    }
+    println!(
+        "\nforce capacity through the {} m lever arm, against the duty's peak hinge moment ({:.0} N·m):",
+        s.duty.lever_arm_m, s.duty.peak_hinge_moment_nm
+    );
+    for h in &s.hinge_capacity {
+        println!(
+            "{:<8} {:>8.0} N  → {:>6.0} N·m  {:>5.2} × the peak",
+            h.architecture, h.force_n, h.hinge_moment_nm, h.over_peak
         );
     }
     Ok(())

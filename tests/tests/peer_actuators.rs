@@ -338,3 +338,20 @@ fn unknown_keys_in_any_configuration_are_refused_with_their_line() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Through the lever arm every architecture resists at least the margin (1.5) times the peak
+/// hinge moment of the roll-turn (`vsdeha sizing`, last table; README "Hinge moments").
+#[test]
+fn every_actuator_carries_the_peak_hinge_moment_with_the_margin() {
+    let s = vsdeha_harness::sizing::evaluate(&resources()).unwrap();
+    assert_eq!(s.hinge_capacity.len(), 5);
+    for h in &s.hinge_capacity {
+        assert!(
+            h.over_peak >= s.duty.margin,
+            "{}: {:.0} N·m is {:.2} × the peak",
+            h.architecture,
+            h.hinge_moment_nm,
+            h.over_peak
+        );
+    }
+}
