@@ -183,7 +183,7 @@
       <Real unit="1/s" min="0.1" max="500.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 35 --><ScalarVariable name="fixed_speed" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="the motor's fixed speed">
-      <Real unit="rad/s" displayUnit="rpm" min="1.0" max="200.0" start="266.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="1.0" max="400.0" start="266.0"/>
     </ScalarVariable>
     <!-- index 36 --><ScalarVariable name="hold_tolerance" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="position error inside which the rod is held">
       <Real unit="m" min="1e-6" max="0.01" start="0.0002"/>

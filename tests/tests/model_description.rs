@@ -113,3 +113,25 @@ fn every_fmu_has_the_common_interface() {
     guids.dedup();
     assert_eq!(guids.len(), all.len(), "GUIDs differ");
 }
+
+/// FMI 2.0 (§2.2.7): min ≤ start ≤ max. An importer that sets every parameter to its start value
+/// must not be refused by the FMU's own range check.
+#[test]
+fn every_start_value_lies_within_its_range() {
+    for m in models() {
+        let id = m.info().model_identifier;
+        for v in m.variables() {
+            if let Some(start) = v.start {
+                let (lo, hi) = (
+                    v.min.unwrap_or(f64::NEG_INFINITY),
+                    v.max.unwrap_or(f64::INFINITY),
+                );
+                assert!(
+                    (lo..=hi).contains(&start),
+                    "{id}: {} starts at {start}, outside [{lo}, {hi}]",
+                    v.name
+                );
+            }
+        }
+    }
+}

@@ -121,7 +121,7 @@ impl ActuatorModel for DehaModel {
             Variable::integer("chambers_on_pump", vr::CHAMBERS_ON_PUMP, Output, "chambers on the pump line, bit mask (1 A, 2 B, 4 C, 8 D), the others on the return; -1 while holding"),
             Variable::integer("valve_switches", vr::VALVE_SWITCHES, Output, "changes of the selection since the start"),
             Variable::real("velocity_gain", vr::VELOCITY_GAIN, Parameter, "1/s", "velocity demand per position error").start(c.control.velocity_gain_per_s).range(0.1, 500.0),
-            Variable::real("fixed_speed", vr::FIXED_SPEED, Parameter, "rad/s", "the motor's fixed speed").start(c.pump.speed_rad_s).display("rpm").range(1.0, 200.0),
+            Variable::real("fixed_speed", vr::FIXED_SPEED, Parameter, "rad/s", "the motor's fixed speed").start(c.pump.speed_rad_s).display("rpm").range(1.0, 400.0),
             Variable::real("hold_tolerance", vr::HOLD_TOLERANCE, Parameter, "m", "position error inside which the rod is held").start(c.control.hold_tolerance_m).range(1.0e-6, 0.01),
             Variable::real("load_mass", vr::LOAD_MASS, Parameter, "kg", "mass moved by the rod, surface inertia included").start(c.cylinder.mass_kg).range(0.1, 1.0e4),
             Variable::real("internal_step", vr::INTERNAL_STEP, Parameter, "s", "internal step of the hydraulic solve").start(c.step_s).range(1.0e-5, 1.0e-3),
