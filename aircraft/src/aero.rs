@@ -6,9 +6,9 @@
 //! (δl + δr)/2 and, for the elevons, of its antisymmetric deflection (δl − δr)/2 (drag of an
 //! aileron, roll, side force and yaw: nonlinear tables, so the roll saturates as ADMIRE's), plus
 //! the pitch-rate and α̇ terms. The lateral coefficients add β, p̂ and r̂ derivatives, the canards'
-//! antisymmetric deflection and the rudder. Lift and drag follow from CN and CT. Splitting a pair
-//! into symmetric and antisymmetric parts drops ADMIRE's coupling of aileron power to the
-//! symmetric deflection (its `crmda` term; README).
+//! antisymmetric deflection and the rudder. Lift and drag follow from CN and CT. The aileron power's
+//! dependence on the pair's own symmetric deflection (ADMIRE's `crmda`, `cymda`, `ccda`) is
+//! the pairs' coupling tables.
 
 use crate::data::AircraftData;
 use crate::surfaces::{Surface, Surfaces};
@@ -76,31 +76,31 @@ pub fn coefficients(
 ) -> Coefficients {
     use Surface::*;
     let t = &data.aero;
-    let g = t.point(mach, alpha);
-    let mut normal = t.zero_deflection.normal.at(&g)
-        + t.pitch_rate.normal.at(&g) * rates.q
-        + t.alpha_rate.normal.at(&g) * rates.alpha_dot;
-    let mut axial = t.zero_deflection.axial.at(&g);
-    let mut pitch = t.zero_deflection.pitch.at(&g)
-        + t.pitch_rate.pitch.at(&g) * rates.q
-        + t.alpha_rate.pitch.at(&g) * rates.alpha_dot;
-    let lateral = |s: &crate::tables::Sideslip, x: f64| {
+    let at = t.point(mach, alpha);
+    let mut normal = t.zero_deflection.normal.at(&at)
+        + t.pitch_rate.normal.at(&at) * rates.q
+        + t.alpha_rate.normal.at(&at) * rates.alpha_dot;
+    let mut axial = t.zero_deflection.axial.at(&at);
+    let mut pitch = t.zero_deflection.pitch.at(&at)
+        + t.pitch_rate.pitch.at(&at) * rates.q
+        + t.alpha_rate.pitch.at(&at) * rates.alpha_dot;
+    let lateral = |s: &crate::tables::LateralPerRad, x: f64| {
         (
-            s.side_per_rad.at(&g) * x,
-            s.roll_per_rad.at(&g) * x,
-            s.yaw_per_rad.at(&g) * x,
+            s.side_per_rad.at(&at) * x,
+            s.roll_per_rad.at(&at) * x,
+            s.yaw_per_rad.at(&at) * x,
         )
     };
     let (mut side, mut roll, mut yaw) = lateral(&t.sideslip, beta);
     let (ys, ls, ns) = lateral(&t.rudder, d.get(Rudder));
-    side += ys + t.roll_rate.side.at(&g) * rates.p + t.yaw_rate.side.at(&g) * rates.r;
-    roll += ls + t.roll_rate.roll.at(&g) * rates.p + t.yaw_rate.roll.at(&g) * rates.r;
-    yaw += ns + t.roll_rate.yaw.at(&g) * rates.p + t.yaw_rate.yaw.at(&g) * rates.r;
+    side += ys + t.roll_rate.side.at(&at) * rates.p + t.yaw_rate.side.at(&at) * rates.r;
+    roll += ls + t.roll_rate.roll.at(&at) * rates.p + t.yaw_rate.roll.at(&at) * rates.r;
+    yaw += ns + t.roll_rate.yaw.at(&at) * rates.p + t.yaw_rate.yaw.at(&at) * rates.r;
     let mut symmetric = |s: &crate::tables::Symmetric, l: f64, r: f64| {
         let mean = 0.5 * (l + r);
-        normal += s.normal.at(&g, mean);
-        axial += s.axial.at(&g, mean);
-        pitch += s.pitch.at(&g, mean);
+        normal += s.normal.at(&at, mean);
+        axial += s.axial.at(&at, mean);
+        pitch += s.pitch.at(&at, mean);
     };
     symmetric(
         &t.inner_elevon.symmetric,
@@ -119,11 +119,13 @@ pub fn coefficients(
     ] {
         let a = &pair.antisymmetric;
         let half = 0.5 * (d.get(l) - d.get(r));
+        // the pair's symmetric setting changes its aileron power (ADMIRE's crmda term)
+        let mean = 0.5 * (d.get(l) + d.get(r));
         let (size, sign) = (half.abs(), half.signum());
-        axial += a.axial.at(&g, size);
-        side += sign * a.side.at(&g, size);
-        roll += sign * a.roll.at(&g, size);
-        yaw += sign * a.yaw.at(&g, size);
+        axial += a.axial.at(&at, size);
+        side += sign * a.side.at(&at, size) + a.side_coupling_per_rad.at(&at, mean) * half;
+        roll += sign * a.roll.at(&at, size) + a.roll_coupling_per_rad.at(&at, mean) * half;
+        yaw += sign * a.yaw.at(&at, size) + a.yaw_coupling_per_rad.at(&at, mean) * half;
     }
     let canard_half = 0.5 * (d.get(LeftCanard) - d.get(RightCanard));
     let (yc, lc, nc) = lateral(&t.canard.antisymmetric, canard_half);

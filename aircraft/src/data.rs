@@ -100,6 +100,29 @@ pub struct SurfacesData {
     pub leading_edge_flap: SurfaceData,
 }
 
+impl SurfacesData {
+    /// Each surface type with its name in the data file.
+    pub fn named(&self) -> [(&'static str, &SurfaceData); 5] {
+        [
+            ("canard", &self.canard),
+            ("inner_elevon", &self.inner_elevon),
+            ("outer_elevon", &self.outer_elevon),
+            ("rudder", &self.rudder),
+            ("leading_edge_flap", &self.leading_edge_flap),
+        ]
+    }
+
+    fn named_mut(&mut self) -> [(&'static str, &mut SurfaceData); 5] {
+        [
+            ("canard", &mut self.canard),
+            ("inner_elevon", &mut self.inner_elevon),
+            ("outer_elevon", &mut self.outer_elevon),
+            ("rudder", &mut self.rudder),
+            ("leading_edge_flap", &mut self.leading_edge_flap),
+        ]
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EngineData {
@@ -116,22 +139,32 @@ pub struct IdealActuatorData {
     pub delay_s: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// The data file as written; [`AircraftData::load`] checks it and reads what it refers to.
+#[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+struct AircraftFile {
+    name: String,
+    mass: MassData,
+    geometry: Geometry,
+    /// the aerodynamic tables' file, relative to this file
+    aero_tables: String,
+    /// the DATCOM hinge-moment charts' file, relative to this file
+    hinge_charts: String,
+    wing_planform: WingPlanform,
+    surfaces: SurfacesData,
+    engine: EngineData,
+    ideal_actuator: IdealActuatorData,
+}
+
+/// The aircraft, checked, with its aerodynamic tables and hinge-moment charts: only
+/// [`AircraftData::load`] makes one.
+#[derive(Debug, Clone, PartialEq)]
 pub struct AircraftData {
     pub name: String,
     pub mass: MassData,
     pub geometry: Geometry,
-    /// the aerodynamic tables' file, relative to this file
-    pub aero_tables: String,
-    /// the tables themselves, read from `aero_tables`
-    #[serde(skip)]
     pub aero: AeroTables,
-    /// the DATCOM hinge-moment charts' file, relative to this file
-    pub hinge_charts: String,
-    /// the charts, read from `hinge_charts`
-    #[serde(skip)]
-    pub charts: Option<DatcomCharts>,
+    pub charts: DatcomCharts,
     /// the wing as one trapezoid, for the hinge-moment method
     pub wing_planform: WingPlanform,
     pub surfaces: SurfacesData,
@@ -139,44 +172,34 @@ pub struct AircraftData {
     pub ideal_actuator: IdealActuatorData,
 }
 
-/// A TOML file into `T`; a parse error names the file and the line.
-fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    toml::from_str(&text).map_err(|e| {
-        let line = e
-            .span()
-            .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
-            .unwrap_or(0);
-        format!("{}: line {line}: {}", path.display(), e.message())
-    })
-}
-
 impl AircraftData {
     pub fn load(path: &Path) -> Result<Self, String> {
-        let mut data: AircraftData = read_toml(path)?;
+        let file: AircraftFile = crate::toml_file::read(path)?;
         let dir = path.parent().unwrap_or(Path::new("."));
-        let tables = dir.join(&data.aero_tables);
-        data.aero = read_toml(&tables)?;
-        data.aero
-            .check()
+        let tables = dir.join(&file.aero_tables);
+        let aero: AeroTables = crate::toml_file::read(&tables)?;
+        aero.check()
             .map_err(|e| format!("{}: {e}", tables.display()))?;
-        let charts = DatcomCharts::load(&dir.join(&data.hinge_charts))?;
+        let charts = DatcomCharts::load(&dir.join(&file.hinge_charts))?;
+        let mut data = AircraftData {
+            name: file.name,
+            mass: file.mass,
+            geometry: file.geometry,
+            aero,
+            charts,
+            wing_planform: file.wing_planform,
+            surfaces: file.surfaces,
+            engine: file.engine,
+            ideal_actuator: file.ideal_actuator,
+        };
         let in_file = |e: String| format!("{}: {e}", path.display());
         data.check_planform().map_err(in_file)?;
-        let wing = data.wing_planform;
-        let s = &mut data.surfaces;
-        for (name, surface) in [
-            ("canard", &mut s.canard),
-            ("inner_elevon", &mut s.inner_elevon),
-            ("outer_elevon", &mut s.outer_elevon),
-            ("rudder", &mut s.rudder),
-            ("leading_edge_flap", &mut s.leading_edge_flap),
-        ] {
+        let (charts, wing) = (&data.charts, data.wing_planform);
+        for (name, surface) in data.surfaces.named_mut() {
             surface
-                .prepare_hinge(name, &charts, &wing)
+                .prepare_hinge(name, charts, &wing)
                 .map_err(in_file)?;
         }
-        data.charts = Some(charts);
         Ok(data)
     }
 

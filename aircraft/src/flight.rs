@@ -91,6 +91,13 @@ const OTHERS: [Surface; 3] = [Surface::LeftCanard, Surface::RightCanard, Surface
 
 impl Flight {
     pub fn new(data: AircraftData, scenario: RollTurn) -> Result<Self, String> {
+        let (lo, hi) = data.aero.mach_range();
+        if !(scenario.mach >= lo && scenario.mach <= hi) {
+            return Err(format!(
+                "scenario Mach {}: the aerodynamic tables cover Mach {lo}–{hi}",
+                scenario.mach
+            ));
+        }
         let t = trim(&data, scenario.mach, scenario.altitude_m)?;
         let fcs = FlightControl::design(&data, &t, scenario.canard_ratio);
         let dt = scenario.step_s;

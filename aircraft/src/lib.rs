@@ -23,6 +23,7 @@ pub mod simulation;
 pub mod surface_hinge;
 pub mod surfaces;
 pub mod tables;
+pub mod toml_file;
 pub mod trim;
 
 pub use data::AircraftData;

@@ -46,6 +46,19 @@ struct Derivative {
     rate: Vector3<f64>,
 }
 
+/// The rate of change of the body-axis velocity: F/m + g (in body axes) − ω × v, m/s².
+pub fn body_acceleration(
+    s: &RigidState,
+    mass_kg: f64,
+    force_b: &Vector3<f64>,
+    gravity: f64,
+) -> Vector3<f64> {
+    let g_body = s
+        .attitude
+        .inverse_transform_vector(&Vector3::new(0.0, 0.0, gravity));
+    force_b / mass_kg + g_body - s.rate_body_rad_s.cross(&s.velocity_body_m_s)
+}
+
 fn derivative(
     s: &RigidState,
     inertia: &Inertia,
@@ -55,10 +68,7 @@ fn derivative(
 ) -> Derivative {
     let w = s.rate_body_rad_s;
     let v = s.velocity_body_m_s;
-    let g_body = s
-        .attitude
-        .inverse_transform_vector(&Vector3::new(0.0, 0.0, gravity));
-    let velocity = force_b / inertia.mass_kg + g_body - w.cross(&v);
+    let velocity = body_acceleration(s, inertia.mass_kg, force_b, gravity);
     let rate = inertia.inverse * (moment_b - w.cross(&(inertia.tensor * w)));
     let q = s.attitude.quaternion();
     let attitude = q * Quaternion::new(0.0, w.x, w.y, w.z) * 0.5;

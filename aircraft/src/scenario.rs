@@ -92,13 +92,7 @@ pub struct RollTurn {
 impl RollTurn {
     pub fn load(path: &Path) -> Result<Self, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let s: RollTurn = toml::from_str(&text).map_err(|e| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
-                .unwrap_or(0);
-            format!("{}: line {line}: {}", path.display(), e.message())
-        })?;
+        let s: RollTurn = crate::toml_file::parse(&text, &path.display().to_string())?;
         let bad = |f: &str, v: f64| {
             Err(format!(
                 "{}: field '{f}' = {v} is not allowed",

@@ -71,6 +71,7 @@ impl PlainFlap {
 /// (C_hα, C_hδ) per rad over the Mach grid.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct HingeSlopes {
+    mach: Vec<f64>,
     ch_alpha_per_rad: Vec<f64>,
     ch_delta_per_rad: Vec<f64>,
 }
@@ -84,27 +85,22 @@ impl HingeSlopes {
     ) -> Result<Self, String> {
         let mut s = HingeSlopes::default();
         for k in 0..MACH_POINTS {
-            let d = flap.derivatives(charts, wing, chord_m, mach_at(k))?;
+            let mach = 0.1 + MACH_STEP * k as f64;
+            let d = flap.derivatives(charts, wing, chord_m, mach)?;
+            s.mach.push(mach);
             s.ch_alpha_per_rad.push(d.ch_alpha_per_rad);
             s.ch_delta_per_rad.push(d.ch_delta_per_rad);
         }
         Ok(s)
     }
 
-    /// Linear in Mach, held at the grid's ends.
+    /// Linear in Mach, held at the grid's ends; (0, 0) before [`HingeSlopes::tabulate`].
     pub fn at(&self, mach: f64) -> (f64, f64) {
-        if self.ch_alpha_per_rad.is_empty() {
+        if self.mach.len() < 2 {
             return (0.0, 0.0);
         }
-        let x = ((mach - mach_at(0)) / MACH_STEP).clamp(0.0, (MACH_POINTS - 1) as f64);
-        let x = if x.is_finite() { x } else { 0.0 };
-        let i = (x.floor() as usize).min(MACH_POINTS - 2);
-        let w = x - i as f64;
+        let (i, w) = crate::tables::bracket(&self.mach, mach);
         let lerp = |v: &[f64]| v[i] + (v[i + 1] - v[i]) * w;
         (lerp(&self.ch_alpha_per_rad), lerp(&self.ch_delta_per_rad))
     }
-}
-
-fn mach_at(k: usize) -> f64 {
-    0.1 + MACH_STEP * k as f64
 }

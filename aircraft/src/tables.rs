@@ -15,7 +15,7 @@ pub struct GridPoint {
 }
 
 /// Lower index and weight of `x` in the increasing `breakpoints`, clamped to the ends.
-fn bracket(breakpoints: &[f64], x: f64) -> (usize, f64) {
+pub(crate) fn bracket(breakpoints: &[f64], x: f64) -> (usize, f64) {
     let n = breakpoints.len();
     if n < 2 || !(x > breakpoints[0]) {
         return (0, 0.0);
@@ -30,12 +30,19 @@ fn bracket(breakpoints: &[f64], x: f64) -> (usize, f64) {
     )
 }
 
+fn ends(breakpoints: &[f64]) -> (f64, f64) {
+    (
+        breakpoints.first().copied().unwrap_or(f64::NAN),
+        breakpoints.last().copied().unwrap_or(f64::NAN),
+    )
+}
+
 fn lerp(a: f64, b: f64, w: f64) -> f64 {
     a + (b - a) * w
 }
 
 /// A coefficient over (Mach, α): rows Mach, columns α.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Table2 {
     pub unit: String,
@@ -52,31 +59,58 @@ impl Table2 {
         lerp(row(g.mach_index), row(g.mach_index + 1), g.mach_weight)
     }
 
-    fn check(&self, name: &str, n_mach: usize, n_alpha: usize) -> Result<(), String> {
-        if self.values.len() != n_mach {
-            return Err(format!(
-                "{name}: {} Mach rows for {n_mach} Mach numbers",
-                self.values.len()
-            ));
-        }
-        for (i, r) in self.values.iter().enumerate() {
-            if r.len() != n_alpha {
-                return Err(format!(
-                    "{name}: row {} has {} values for {n_alpha} angles of attack",
-                    i + 1,
-                    r.len()
-                ));
-            }
-            if let Some(v) = r.iter().find(|v| !v.is_finite()) {
-                return Err(format!("{name}: row {}: {v} is not a number", i + 1));
-            }
-        }
-        Ok(())
+    fn check(&self, name: &str, unit: &str, grid: (usize, usize)) -> Result<(), String> {
+        check_unit(name, &self.unit, unit)?;
+        check_block(name, &self.values, grid.0, "Mach numbers", grid.1)
     }
 }
 
+/// The unit the code reads a table in; a table in any other is refused, not converted.
+fn check_unit(name: &str, given: &str, expected: &str) -> Result<(), String> {
+    if given != expected {
+        return Err(format!(
+            "{name}: unit \"{given}\", but the model reads it as \"{expected}\""
+        ));
+    }
+    Ok(())
+}
+
+/// `rows` holds one row of `n_alpha` finite values for each of `n_rows` `what`.
+fn check_block(
+    name: &str,
+    rows: &[Vec<f64>],
+    n_rows: usize,
+    what: &str,
+    n_alpha: usize,
+) -> Result<(), String> {
+    if rows.len() != n_rows {
+        return Err(format!("{name}: {} rows for {n_rows} {what}", rows.len()));
+    }
+    for (i, r) in rows.iter().enumerate() {
+        if r.len() != n_alpha {
+            return Err(format!(
+                "{name}: row {} has {} values for {n_alpha} angles of attack",
+                i + 1,
+                r.len()
+            ));
+        }
+        if let Some(v) = r.iter().find(|v| !v.is_finite()) {
+            return Err(format!("{name}: row {}: {v} is not a number", i + 1));
+        }
+    }
+    Ok(())
+}
+
+/// What a 3-D table's deflection axis is: an increment over a signed deflection, or over the
+/// size of an antisymmetric one (the sign applied by the caller), which must start at 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DeflectionAxis {
+    Signed,
+    Magnitude,
+}
+
 /// An increment over (Mach, deflection, α): `values[mach][deflection][alpha]`.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Table3 {
     pub unit: String,
@@ -98,28 +132,42 @@ impl Table3 {
         lerp(plane(g.mach_index), plane(g.mach_index + 1), g.mach_weight)
     }
 
-    fn check(&self, name: &str, n_mach: usize, n_alpha: usize) -> Result<(), String> {
-        check_breakpoints(&format!("{name}.deflection_deg"), &self.deflection_deg)?;
-        if self.values.len() != n_mach {
+    /// One block of rows per Mach number, one row per deflection; an increment vanishes at
+    /// zero deflection, and a magnitude axis starts there.
+    fn check(
+        &self,
+        name: &str,
+        unit: &str,
+        axis: DeflectionAxis,
+        grid: (usize, usize),
+    ) -> Result<(), String> {
+        check_unit(name, &self.unit, unit)?;
+        let d = &self.deflection_deg;
+        check_breakpoints(&format!("{name}.deflection_deg"), d)?;
+        if axis == DeflectionAxis::Magnitude && d[0] != 0.0 {
             return Err(format!(
-                "{name}: {} Mach blocks for {n_mach} Mach numbers",
-                self.values.len()
+                "{name}.deflection_deg: an antisymmetric deflection's size starts at 0, not {}",
+                d[0]
             ));
         }
-        for block in &self.values {
-            let rows = Table2 {
-                unit: String::new(),
-                source: String::new(),
-                values: block.clone(),
-            };
-            if block.len() != self.deflection_deg.len() {
+        let zero = d.iter().position(|&x| x == 0.0).ok_or_else(|| {
+            format!("{name}.deflection_deg: has no 0, where the increment vanishes")
+        })?;
+        if self.values.len() != grid.0 {
+            return Err(format!(
+                "{name}: {} Mach blocks for {} Mach numbers",
+                self.values.len(),
+                grid.0
+            ));
+        }
+        for (m, block) in self.values.iter().enumerate() {
+            let block_name = format!("{name}, Mach block {}", m + 1);
+            check_block(&block_name, block, d.len(), "deflections", grid.1)?;
+            if block[zero].iter().any(|v| v.abs() > 1e-12) {
                 return Err(format!(
-                    "{name}: a Mach block has {} rows for {} deflections",
-                    block.len(),
-                    self.deflection_deg.len()
+                    "{block_name}: the increment at 0° deflection is not 0"
                 ));
             }
-            rows.check(name, block.len(), n_alpha)?;
         }
         Ok(())
     }
@@ -135,7 +183,7 @@ fn check_breakpoints(name: &str, b: &[f64]) -> Result<(), String> {
 }
 
 /// Zero-deflection coefficients: normal force (up), axial force (aft), pitching moment.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Longitudinal {
     pub normal: Table2,
@@ -145,16 +193,16 @@ pub struct Longitudinal {
 
 /// Side force, rolling and yawing moment per rad of one argument: β, the rudder, the canards'
 /// antisymmetric deflection.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Sideslip {
+pub struct LateralPerRad {
     pub side_per_rad: Table2,
     pub roll_per_rad: Table2,
     pub yaw_per_rad: Table2,
 }
 
 /// Lateral coefficients per unit non-dimensional rate (p·b/2V or r·b/2V).
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LateralRate {
     pub side: Table2,
@@ -163,7 +211,7 @@ pub struct LateralRate {
 }
 
 /// Normal force and pitching moment per unit q·c̄/2V or α̇·c̄/2V.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LongitudinalRate {
     pub normal: Table2,
@@ -171,7 +219,7 @@ pub struct LongitudinalRate {
 }
 
 /// Increments of a pair deflected together, over the pair's common deflection.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Symmetric {
     pub normal: Table3,
@@ -180,39 +228,44 @@ pub struct Symmetric {
 }
 
 /// Increments of a pair deflected in opposition (left +δ, right −δ), over δ ≥ 0; the odd ones
-/// change sign with δ, the axial force does not.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+/// change sign with δ, the axial force does not. The couplings are linear in δ.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Antisymmetric {
     pub roll: Table3,
     pub side: Table3,
     pub yaw: Table3,
     pub axial: Table3,
+    /// how the pair's antisymmetric slope changes with the pair's symmetric deflection (ADMIRE's
+    /// `crmda`, `cymda`, `ccda` terms), per rad of (δl − δr)/2, over (δl + δr)/2
+    pub roll_coupling_per_rad: Table3,
+    pub side_coupling_per_rad: Table3,
+    pub yaw_coupling_per_rad: Table3,
 }
 
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ElevonPair {
     pub symmetric: Symmetric,
     pub antisymmetric: Antisymmetric,
 }
 
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Canard {
     pub symmetric: Symmetric,
     /// linear in ADMIRE: per rad of (δ_left − δ_right)/2
-    pub antisymmetric: Sideslip,
+    pub antisymmetric: LateralPerRad,
 }
 
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AeroTables {
     pub alpha_deg: Vec<f64>,
     pub mach: Vec<f64>,
     #[serde(rename = "static")]
     pub zero_deflection: Longitudinal,
-    pub sideslip: Sideslip,
+    pub sideslip: LateralPerRad,
     pub roll_rate: LateralRate,
     pub yaw_rate: LateralRate,
     pub pitch_rate: LongitudinalRate,
@@ -220,7 +273,7 @@ pub struct AeroTables {
     pub inner_elevon: ElevonPair,
     pub outer_elevon: ElevonPair,
     pub canard: Canard,
-    pub rudder: Sideslip,
+    pub rudder: LateralPerRad,
 }
 
 impl AeroTables {
@@ -235,49 +288,67 @@ impl AeroTables {
         }
     }
 
-    /// Every table has one value per grid point.
+    /// The Mach numbers the tables cover; beyond them the lookups hold the end values.
+    pub fn mach_range(&self) -> (f64, f64) {
+        ends(&self.mach)
+    }
+
+    /// The angles of attack the tables cover, deg.
+    pub fn alpha_range_deg(&self) -> (f64, f64) {
+        ends(&self.alpha_deg)
+    }
+
+    /// Every table has one value per grid point and the unit the model reads it in; every
+    /// increment vanishes at zero deflection.
     pub fn check(&self) -> Result<(), String> {
         check_breakpoints("alpha_deg", &self.alpha_deg)?;
         check_breakpoints("mach", &self.mach)?;
-        let (m, a) = (self.mach.len(), self.alpha_deg.len());
+        let grid = (self.mach.len(), self.alpha_deg.len());
+        const PER_HALF: &str = "1/rad of (left - right)/2";
         let z = &self.zero_deflection;
-        let mut two: Vec<(String, &Table2)> = [
-            ("static.normal", &z.normal),
-            ("static.axial", &z.axial),
-            ("static.pitch", &z.pitch),
-            ("pitch_rate.normal", &self.pitch_rate.normal),
-            ("pitch_rate.pitch", &self.pitch_rate.pitch),
-            ("alpha_rate.normal", &self.alpha_rate.normal),
-            ("alpha_rate.pitch", &self.alpha_rate.pitch),
-        ]
-        .into_iter()
-        .map(|(n, t)| (n.to_string(), t))
-        .collect();
-        let ca = &self.canard.antisymmetric;
-        for (name, s) in [
-            ("sideslip", &self.sideslip),
-            ("rudder", &self.rudder),
-            ("canard.antisymmetric", ca),
+        let mut two: Vec<(String, &str, &Table2)> = vec![
+            ("static.normal".into(), "-", &z.normal),
+            ("static.axial".into(), "-", &z.axial),
+            ("static.pitch".into(), "-", &z.pitch),
+        ];
+        for (name, r) in [
+            ("pitch_rate", &self.pitch_rate),
+            ("alpha_rate", &self.alpha_rate),
         ] {
-            two.push((format!("{name}.side_per_rad"), &s.side_per_rad));
-            two.push((format!("{name}.roll_per_rad"), &s.roll_per_rad));
-            two.push((format!("{name}.yaw_per_rad"), &s.yaw_per_rad));
+            two.push((format!("{name}.normal"), "per unit rate", &r.normal));
+            two.push((format!("{name}.pitch"), "per unit rate", &r.pitch));
         }
         for (name, r) in [("roll_rate", &self.roll_rate), ("yaw_rate", &self.yaw_rate)] {
-            two.push((format!("{name}.side"), &r.side));
-            two.push((format!("{name}.roll"), &r.roll));
-            two.push((format!("{name}.yaw"), &r.yaw));
+            two.push((format!("{name}.side"), "per unit rate", &r.side));
+            two.push((format!("{name}.roll"), "per unit rate", &r.roll));
+            two.push((format!("{name}.yaw"), "per unit rate", &r.yaw));
         }
-        for (name, t) in two {
-            t.check(&name, m, a)?;
+        for (name, unit, l) in [
+            ("sideslip", "1/rad", &self.sideslip),
+            ("rudder", "1/rad", &self.rudder),
+            ("canard.antisymmetric", PER_HALF, &self.canard.antisymmetric),
+        ] {
+            two.push((format!("{name}.side_per_rad"), unit, &l.side_per_rad));
+            two.push((format!("{name}.roll_per_rad"), unit, &l.roll_per_rad));
+            two.push((format!("{name}.yaw_per_rad"), unit, &l.yaw_per_rad));
         }
-        let mut three: Vec<(&str, &Table3)> = Vec::new();
+        for (name, unit, t) in two {
+            t.check(&name, unit, grid)?;
+        }
+        use DeflectionAxis::{Magnitude, Signed};
+        let mut three: Vec<(String, &str, DeflectionAxis, &Table3)> = Vec::new();
         for (name, s) in [
             ("inner_elevon.symmetric", &self.inner_elevon.symmetric),
             ("outer_elevon.symmetric", &self.outer_elevon.symmetric),
             ("canard.symmetric", &self.canard.symmetric),
         ] {
-            three.extend([(name, &s.normal), (name, &s.axial), (name, &s.pitch)]);
+            for (field, t) in [
+                ("normal", &s.normal),
+                ("axial", &s.axial),
+                ("pitch", &s.pitch),
+            ] {
+                three.push((format!("{name}.{field}"), "-", Signed, t));
+            }
         }
         for (name, p) in [
             (
@@ -289,15 +360,24 @@ impl AeroTables {
                 &self.outer_elevon.antisymmetric,
             ),
         ] {
-            three.extend([
-                (name, &p.roll),
-                (name, &p.side),
-                (name, &p.yaw),
-                (name, &p.axial),
-            ]);
+            for (field, t) in [
+                ("roll", &p.roll),
+                ("side", &p.side),
+                ("yaw", &p.yaw),
+                ("axial", &p.axial),
+            ] {
+                three.push((format!("{name}.{field}"), "-", Magnitude, t));
+            }
+            for (field, t) in [
+                ("roll_coupling_per_rad", &p.roll_coupling_per_rad),
+                ("side_coupling_per_rad", &p.side_coupling_per_rad),
+                ("yaw_coupling_per_rad", &p.yaw_coupling_per_rad),
+            ] {
+                three.push((format!("{name}.{field}"), PER_HALF, Signed, t));
+            }
         }
-        for (name, t) in three {
-            t.check(name, m, a)?;
+        for (name, unit, axis, t) in three {
+            t.check(&name, unit, axis, grid)?;
         }
         Ok(())
     }

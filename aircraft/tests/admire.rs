@@ -278,3 +278,169 @@ fn roll_mode_time_constant_is_about_0_34_s() {
     let tau = -1.0 / l_p;
     assert!((tau - 0.34).abs() < 0.034, "τ {tau:.3} s");
 }
+
+/// ADMIRE's aileron power depends on the elevons' symmetric setting (its `crmda` term): the
+/// inner elevons' roll for δai = 5° about δei at M 0.5, admire-4.1-data.md §5 (α 0, 4, 8, 12°),
+/// within 2 % (or 5e-5): with it the symmetric and antisymmetric tables superpose as ADMIRE's
+/// pair does.
+#[test]
+fn aileron_power_follows_the_symmetric_elevon_setting() {
+    use aircraft::aero::{coefficients, RateHats};
+    use aircraft::Surfaces;
+    let d = data();
+    let admire: [(f64, [f64; 4]); 5] = [
+        (-20.0, [0.00330, 0.00331, 0.00341, 0.00383]),
+        (-10.0, [0.00686, 0.00691, 0.00664, 0.00640]),
+        (0.0, [0.00747, 0.00746, 0.00714, 0.00668]),
+        (10.0, [0.00762, 0.00750, 0.00680, 0.00599]),
+        (20.0, [0.00240, 0.00271, 0.00273, 0.00286]),
+    ];
+    let cl = |alpha: f64, lie: f64, rie: f64| {
+        let mut s = Surfaces::default();
+        s.set(Surface::LeftInnerElevon, lie.to_radians());
+        s.set(Surface::RightInnerElevon, rie.to_radians());
+        coefficients(&d, 0.5, alpha.to_radians(), 0.0, &RateHats::default(), &s).Cl
+    };
+    let mut wrong = Vec::new();
+    for (dei, row) in admire {
+        for (alpha, want) in [0.0, 4.0, 8.0, 12.0].into_iter().zip(row) {
+            let got = cl(alpha, dei + 5.0, dei - 5.0) - cl(alpha, dei, dei);
+            if !close_within(got, want, 0.02, 5e-5) {
+                wrong.push(format!("δei {dei}°, α {alpha}°: {got:.5} vs {want:.5}"));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:?}");
+}
+
+fn close_within(ours: f64, admire: f64, relative: f64, floor: f64) -> bool {
+    (ours - admire).abs() <= (relative * admire.abs()).max(floor)
+}
+
+/// Between the tables' points: at α 3, 5, 7, 9, 11° (between the α breakpoints) and at M 0.65
+/// (between two Mach rows) the static CL, CD, Cm and the LOE's and LIE's CL, Cm, Cl per degree
+/// (±5° secants) against ADMIRE 4.1 evaluated there by the research pass's harness (the same
+/// build-up as admire-4.1-data.md), within 3 % (floors 2e-4, 2e-5 per degree): the bilinear
+/// tables' error where they interpolate.
+#[test]
+fn between_the_grid_points_the_tables_follow_admire() {
+    type Point = (f64, f64, [f64; 3], [f64; 3], [f64; 3]);
+    const ADMIRE: [Point; 10] = [
+        (
+            0.5,
+            3.0,
+            [0.16094, 0.01585, -0.00262],
+            [0.003486, -0.001493, 0.000853],
+            [0.005923, -0.002453, 0.000754],
+        ),
+        (
+            0.5,
+            5.0,
+            [0.27276, 0.02515, 0.00628],
+            [0.003463, -0.001502, 0.000833],
+            [0.005884, -0.002468, 0.000736],
+        ),
+        (
+            0.5,
+            7.0,
+            [0.38399, 0.04226, 0.01518],
+            [0.003436, -0.001510, 0.000814],
+            [0.005838, -0.002483, 0.000720],
+        ),
+        (
+            0.5,
+            9.0,
+            [0.49833, 0.06781, 0.02409],
+            [0.003405, -0.001451, 0.000796],
+            [0.005785, -0.002385, 0.000703],
+        ),
+        (
+            0.5,
+            11.0,
+            [0.61599, 0.10283, 0.03299],
+            [0.003361, -0.001362, 0.000770],
+            [0.005883, -0.002319, 0.000680],
+        ),
+        (
+            0.65,
+            3.0,
+            [0.16905, 0.01626, -0.00489],
+            [0.003078, -0.001546, 0.000767],
+            [0.005735, -0.002619, 0.000690],
+        ),
+        (
+            0.65,
+            5.0,
+            [0.28174, 0.02618, 0.00165],
+            [0.003007, -0.001548, 0.000748],
+            [0.005601, -0.002623, 0.000673],
+        ),
+        (
+            0.65,
+            7.0,
+            [0.39375, 0.04434, 0.00866],
+            [0.002931, -0.001543, 0.000724],
+            [0.005460, -0.002615, 0.000652],
+        ),
+        (
+            0.65,
+            9.0,
+            [0.50754, 0.07121, 0.01567],
+            [0.002852, -0.001507, 0.000701],
+            [0.005312, -0.002554, 0.000631],
+        ),
+        (
+            0.65,
+            11.0,
+            [0.62377, 0.10783, 0.02268],
+            [0.002745, -0.001397, 0.000679],
+            [0.005254, -0.002449, 0.000611],
+        ),
+    ];
+    let d = data();
+    let mut wrong = Vec::new();
+    for (mach, alpha, stat, loe, lie) in ADMIRE {
+        let p = point(&d, mach, alpha.to_radians());
+        let c = p.static_coefficients;
+        for (k, ours, admire) in [
+            ("CL", c.CL, stat[0]),
+            ("CD", c.CD, stat[1]),
+            ("Cm", c.Cm, stat[2]),
+        ] {
+            if !close_within(ours, admire, 0.03, 2e-4) {
+                wrong.push(format!("M {mach} α {alpha}° {k}: {ours:.5} vs {admire:.5}"));
+            }
+        }
+        // secants over ±5° of one surface, as ADMIRE's numbers are
+        for (name, surface, want) in [
+            ("LOE", Surface::LeftOuterElevon, loe),
+            ("LIE", Surface::LeftInnerElevon, lie),
+        ] {
+            let at = |deg: f64| {
+                let mut s = aircraft::Surfaces::default();
+                s.set(surface, deg.to_radians());
+                aircraft::aero::coefficients(
+                    &d,
+                    mach,
+                    alpha.to_radians(),
+                    0.0,
+                    &aircraft::aero::RateHats::default(),
+                    &s,
+                )
+            };
+            let (up, down) = (at(5.0), at(-5.0));
+            for (k, ours, admire) in [
+                ("CL", (up.CL - down.CL) / 10.0, want[0]),
+                ("Cm", (up.Cm - down.Cm) / 10.0, want[1]),
+                ("Cl", (up.Cl - down.Cl) / 10.0, want[2]),
+            ] {
+                if !close_within(ours, admire, 0.03, 2e-5) {
+                    wrong.push(format!(
+                        "M {mach} α {alpha}° {name} {k}/deg: {ours:.6} vs {admire:.6}"
+                    ));
+                }
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:?}");
+}

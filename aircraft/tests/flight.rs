@@ -201,3 +201,29 @@ fn a_bank_gain_beside_the_stick_table_is_refused_with_its_line() {
         "{err}"
     );
 }
+
+/// The α̇ terms are solved with the rigid body: the force `loads` returns is the one the
+/// aerodynamics give at the α̇ that force itself produces, α̇ = (u·ẇ − w·u̇)/(u² + w²).
+#[test]
+fn the_alpha_rate_in_the_loads_is_the_one_they_produce() {
+    let d = data();
+    let t = trim(&d, 0.5, 1000.0).unwrap();
+    let mut s = t.state;
+    let v = t.airspeed_m_s;
+    let a = t.alpha_rad + 2f64.to_radians();
+    s.velocity_body_m_s = nalgebra::Vector3::new(v * a.cos(), 3.0, v * a.sin());
+    s.rate_body_rad_s = nalgebra::Vector3::new(0.3, 0.1, -0.05);
+    let thrust = t.throttle * d.engine.max_thrust_n;
+    let (f, m, fc) = Aircraft::loads(&d, &s, &t.surfaces, thrust);
+    let acc = aircraft::rigid_body::body_acceleration(&s, d.mass.mass_kg, &f, aircraft::G);
+    let u = &s.velocity_body_m_s;
+    let alpha_rate = (u.x * acc.z - u.z * acc.x) / (u.x * u.x + u.z * u.z);
+    assert!(
+        alpha_rate.abs() > 0.01,
+        "a state away from trim: α̇ {alpha_rate}"
+    );
+    let (fa, ma) = aircraft::aero::forces(&d, &fc, &s.rate_body_rad_s, alpha_rate, &t.surfaces);
+    let fa = fa + nalgebra::Vector3::new(thrust, 0.0, 0.0);
+    assert!((fa - f).norm() <= 1e-9 * f.norm(), "{fa} vs {f}");
+    assert!((ma - m).norm() <= 1e-9 * m.norm().max(1.0), "{ma} vs {m}");
+}

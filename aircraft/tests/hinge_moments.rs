@@ -16,6 +16,24 @@ fn data() -> AircraftData {
     AircraftData::load(&resources().join("aircraft/admire.toml")).unwrap()
 }
 
+/// The data file's trapezoid is the one with ADMIRE's S 45 m², b 10 m, c̄ 5.2 m and a straight,
+/// unswept trailing edge (hinge-moment-method.md §4.1).
+#[test]
+fn the_wing_planform_is_admires_reference_geometry() {
+    let d = data();
+    let w = aircraft::hinge::WingPlanform::from_area_span_mac(45.0, 10.0, 5.2, 0.0).unwrap();
+    let f = d.wing_planform;
+    assert!(
+        (f.root_chord_m - w.root_chord_m).abs() < 1e-4,
+        "{f:?} vs {w:?}"
+    );
+    assert!(
+        (f.tip_chord_m - w.tip_chord_m).abs() < 1e-4,
+        "{f:?} vs {w:?}"
+    );
+    assert!((f.leading_edge_sweep_deg - w.leading_edge_sweep_deg).abs() < 1e-3);
+}
+
 /// §4.3 with the file's geometry: inner C_hα −0.141, C_hδ −0.602; outer +0.063, −0.440 per rad.
 #[test]
 fn elevon_slopes_at_mach_0_5_are_the_worked_examples() {

@@ -84,7 +84,7 @@
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
     <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
-      <Real unit="N.m" min="-44979.840000000004" max="44979.840000000004" start="0.0"/>
+      <Real unit="N.m" min="-46163.52" max="46163.52" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 --><ScalarVariable name="deflection" valueReference="10" causality="output" variability="continuous" description="surface deflection">
       <Real unit="rad" displayUnit="deg"/>

@@ -84,7 +84,7 @@
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
     <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
-      <Real unit="N.m" min="-54600.0" max="54600.0" start="0.0"/>
+      <Real unit="N.m" min="-55650.0" max="55650.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 --><ScalarVariable name="deflection" valueReference="10" causality="output" variability="continuous" description="surface deflection">
       <Real unit="rad" displayUnit="deg"/>
@@ -177,7 +177,7 @@
       <Real unit="s" min="1e-5" max="0.001" start="0.0005"/>
     </ScalarVariable>
     <!-- index 33 --><ScalarVariable name="piston_area" valueReference="309" causality="parameter" variability="fixed" initial="exact" description="piston area of each side of the symmetric cylinder">
-      <Real unit="m2" min="1e-5" max="0.1" start="0.0026"/>
+      <Real unit="m2" min="1e-5" max="0.1" start="0.00265"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -56,20 +56,20 @@ struct Report {
 }
 
 fn hinge_report(data: &AircraftData, mach: f64) -> Result<BTreeMap<String, HingeReport>, String> {
-    let s = &data.surfaces;
     let mut out = BTreeMap::new();
-    for (name, surface) in [
-        ("canard", &s.canard),
-        ("inner_elevon", &s.inner_elevon),
-        ("outer_elevon", &s.outer_elevon),
-        ("rudder", &s.rudder),
-    ] {
+    // the LE flap never moves (ADMIRE's FCS holds it at 0)
+    for (name, surface) in data
+        .surfaces
+        .named()
+        .into_iter()
+        .filter(|(n, _)| *n != "leading_edge_flap")
+    {
         let (ch_alpha_per_rad, ch_delta_per_rad) = surface.hinge_slopes_at(mach);
-        let datcom = match (&surface.plain_flap, &data.charts) {
-            (Some(flap), Some(charts)) => {
-                Some(flap.derivatives(charts, &data.wing_planform, surface.chord_m, mach)?)
+        let datcom = match &surface.plain_flap {
+            Some(flap) => {
+                Some(flap.derivatives(&data.charts, &data.wing_planform, surface.chord_m, mach)?)
             }
-            _ => None,
+            None => None,
         };
         let method = if datcom.is_some() {
             "USAF DATCOM 6.1.3/6.1.6 plain flap"
@@ -97,15 +97,22 @@ pub fn run(resources: &Path, a: AircraftArgs) -> Result<(), String> {
 
 /// The report `run` prints, as JSON.
 pub fn report(resources: &Path, a: &AircraftArgs) -> Result<serde_json::Value, String> {
-    if !(a.mach > 0.05 && a.mach < 1.2) {
-        return Err(format!("--mach {} lies outside 0.05–1.2", a.mach));
-    }
-    if let Some(bad) = a.alpha.iter().find(|x| !(x.abs() <= 30.0)) {
-        return Err(format!("--alpha {bad}: give angles of attack within ±30°"));
-    }
     let scenario = RollTurn::load(&resources.join("scenarios/roll-turn.toml"))?;
     let path = resources.join(&scenario.aircraft);
     let data = AircraftData::load(&path)?;
+    let (lo, hi) = data.aero.mach_range();
+    if !(a.mach >= lo && a.mach <= hi) {
+        return Err(format!(
+            "--mach {}: the aerodynamic tables cover Mach {lo}–{hi}",
+            a.mach
+        ));
+    }
+    let (lo, hi) = data.aero.alpha_range_deg();
+    if let Some(bad) = a.alpha.iter().find(|x| !(**x >= lo && **x <= hi)) {
+        return Err(format!(
+            "--alpha {bad}: the aerodynamic tables cover α {lo}…{hi}°"
+        ));
+    }
     let t = trim(&data, a.mach, a.altitude)?;
     let surfaces_deg = Surface::ALL
         .iter()

@@ -28,8 +28,8 @@ pub struct Check {
     pub meets: bool,
 }
 
-/// An architecture's force capacity at the rod (its smallest force check) as a hinge moment
-/// through the lever arm, against the duty's peak hinge moment.
+/// An architecture's force capacity at the rod (the force of its sizing check; the DHA's
+/// smaller direction) as a hinge moment through the lever arm, against the duty's peak.
 #[derive(Debug, Clone, Serialize)]
 pub struct HingeCapacity {
     pub architecture: &'static str,
@@ -53,26 +53,15 @@ pub struct Sizing {
     pub hinge_capacity: Vec<HingeCapacity>,
 }
 
-/// Each architecture's force capacity through the lever arm: the smallest of its checks in N.
-fn hinge_capacity(duty: &ElevonDuty, checks: &[Check]) -> Vec<HingeCapacity> {
-    let mut out: Vec<HingeCapacity> = Vec::new();
-    for c in checks.iter().filter(|c| c.unit == "N") {
-        match out.iter_mut().find(|h| h.architecture == c.architecture) {
-            Some(h) if h.force_n <= c.shipped => {}
-            Some(h) => h.force_n = c.shipped,
-            None => out.push(HingeCapacity {
-                architecture: c.architecture,
-                force_n: c.shipped,
-                hinge_moment_nm: 0.0,
-                over_peak: 0.0,
-            }),
-        }
+/// An architecture's force capacity through the lever arm as a hinge moment.
+fn hinge_capacity(duty: &ElevonDuty, architecture: &'static str, force_n: f64) -> HingeCapacity {
+    let hinge_moment_nm = force_n * duty.lever_arm_m;
+    HingeCapacity {
+        architecture,
+        force_n,
+        hinge_moment_nm,
+        over_peak: hinge_moment_nm / duty.peak_hinge_moment_nm,
     }
-    for h in &mut out {
-        h.hinge_moment_nm = h.force_n * duty.lever_arm_m;
-        h.over_peak = h.hinge_moment_nm / duty.peak_hinge_moment_nm;
-    }
-    out
 }
 
 fn check(
@@ -113,15 +102,18 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
     let (f_d, v_max, f_u) = (dp.design_force_n, dp.max_velocity_m_s, dp.useful_force_n);
     let p_r = duty.return_pressure_pa;
     let mut checks = Vec::new();
+    let mut capacity = Vec::new();
     let err = |e: vsdeha::ModelError| e.to_string();
 
     let sha = ShaConfig::load(&resources.join("sha/sha.toml")).map_err(err)?;
     let a = sha.cylinder.area_extend_m2;
+    let force = 2.0 / 3.0 * (sha.supply_pressure_pa - sha.return_pressure_pa) * a;
+    capacity.push(hinge_capacity(&duty, "sha", force));
     checks.push(check(
         "sha",
         "force at ⅔ of the supply across the load",
         "N",
-        2.0 / 3.0 * (sha.supply_pressure_pa - sha.return_pressure_pa) * a,
+        force,
         f_d,
     ));
     let v = &sha.servo_valve;
@@ -147,6 +139,7 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
         .iter()
         .copied()
         .fold(f64::INFINITY, f64::min);
+    capacity.push(hinge_capacity(&duty, "dha", max.min(-min)));
     checks.push(check("dha", "largest extending force level", "N", max, f_d));
     checks.push(check(
         "dha",
@@ -166,11 +159,13 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
     };
     let (a_ext, a_ret) = (side(true), side(false));
     let p_max = deha.control.max_load_pressure_pa;
+    let force = p_max * a_ext - deha.return_pressure_pa * a_ret;
+    capacity.push(hinge_capacity(&duty, "deha", force));
     checks.push(check(
         "deha",
         "extending force at the selection's pressure limit",
         "N",
-        p_max * a_ext - deha.return_pressure_pa * a_ret,
+        force,
         f_d,
     ));
     let u = units(resources, &deha.pump.units_file, &deha.pump.units)?;
@@ -201,11 +196,13 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
 
     let vs = VsdehaConfig::load(&resources.join("vsdeha/elevon.toml")).map_err(err)?;
     let a = vs.cylinder.area_extend_m2;
+    let force = (vs.manifold.chamber_relief.opening_pressure_pa - vs.return_pressure_pa) * a;
+    capacity.push(hinge_capacity(&duty, "vsdeha", force));
     checks.push(check(
         "vsdeha",
         "force at the chamber relief",
         "N",
-        (vs.manifold.chamber_relief.opening_pressure_pa - vs.return_pressure_pa) * a,
+        force,
         f_d,
     ));
     let spec: serde_json::Value = serde_json::from_str(
@@ -239,11 +236,13 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
 
     let eha = EhaConfig::load(&resources.join("eha/elevon.toml")).map_err(err)?;
     let a = eha.cylinder.area_extend_m2;
+    let force = eha.relief.opening_pressure_pa * a;
+    capacity.push(hinge_capacity(&duty, "eha", force));
     checks.push(check(
         "eha",
         "force at the cross-port relief",
         "N",
-        eha.relief.opening_pressure_pa * a,
+        force,
         f_d,
     ));
     let u = units(
@@ -267,7 +266,7 @@ pub fn evaluate(resources: &Path) -> Result<Sizing, String> {
         sha_required_piston_area_m2: duty.sha_piston_area_m2(sha.supply_pressure_pa),
         deha_required_speed_rad_s: deha_speed_rad_s,
         vsdeha_required_displacement_m3_rev: vsdeha_displacement_m3_rev,
-        hinge_capacity: hinge_capacity(&duty, &checks),
+        hinge_capacity: capacity,
         checks,
     })
 }

@@ -49,31 +49,22 @@ fn the_report_has_the_trim_and_every_derivative() {
     }
 }
 
-/// The report sees the model's own tables: at grid points (M 0.5; α 2° and 6°) its lift and
-/// pitching moment are the data file's normal and axial force turned into wind axes and its
-/// pitching moment; a left surface rolls and yaws opposite to its right twin, and the roll
-/// damping is negative (a stable roll mode).
+/// The report gives ADMIRE's own numbers (admire-4.1-data.md §3, M 0.5 / 1000 m, α 2° and 6°:
+/// CL 0.1049 / 0.3285, CD 0.0137 / 0.0327, Cm −0.0059 / 0.0107, to their four decimals); a
+/// left surface rolls and yaws opposite to its right twin, and the roll damping is negative (a
+/// stable roll mode).
 #[test]
 fn the_derivatives_are_the_models() {
     let r = report(&resources(), &args(vec![2.0, 6.0])).unwrap();
     let p = &r["points"];
-    let data = aircraft::AircraftData::load(&resources().join("aircraft/admire.toml")).unwrap();
-    let t = &data.aero;
-    let m = t.mach.iter().position(|&m| m == 0.5).unwrap();
-    for (i, alpha) in [2.0_f64, 6.0].into_iter().enumerate() {
-        let a = t.alpha_deg.iter().position(|&x| x == alpha).unwrap();
-        let (normal, axial) = (
-            t.zero_deflection.normal.values[m][a],
-            t.zero_deflection.axial.values[m][a],
-        );
-        let (sa, ca) = alpha.to_radians().sin_cos();
-        let cl = p[i]["static"]["CL"].as_f64().unwrap();
-        let cm = p[i]["static"]["Cm"].as_f64().unwrap();
-        assert!((cl - (normal * ca - axial * sa)).abs() < 1e-12, "CL {cl}");
-        assert!(
-            (cm - t.zero_deflection.pitch.values[m][a]).abs() < 1e-12,
-            "Cm {cm}"
-        );
+    for (i, admire) in [[0.1049, 0.0137, -0.0059], [0.3285, 0.0327, 0.0107]]
+        .iter()
+        .enumerate()
+    {
+        for (k, want) in ["CL", "CD", "Cm"].iter().zip(admire) {
+            let got = p[i]["static"][*k].as_f64().unwrap();
+            assert!((got - want).abs() < 1e-4, "point {i} {k}: {got} vs {want}");
+        }
     }
     for (l, r_) in [("LOE", "ROE"), ("LIE", "RIE"), ("LC", "RC")] {
         for k in ["Cl", "Cn"] {

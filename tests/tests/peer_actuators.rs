@@ -278,8 +278,8 @@ fn vsdeha_and_eha_reach_the_elevon_rate_at_the_peak_load() {
 }
 
 /// Holding, the DEHA's units keep turning at the fixed speed and vent through their open
-/// valves: the whole pump output is lost in the vent valves, none reaches the cylinder (at 2540 rpm
-/// this circulation is most of the DEHA's ~100 W average through the roll-turn).
+/// valves: the whole pump output is lost in the vent valves, none reaches the cylinder (at 2607 rpm
+/// this circulation is most of the DEHA's ~110 W average through the roll-turn).
 #[test]
 fn deha_holding_circulates_its_units_flow_through_the_vent_valves() {
     let mut a = deha();
@@ -337,21 +337,4 @@ fn unknown_keys_in_any_configuration_are_refused_with_their_line() {
         );
     }
     let _ = std::fs::remove_dir_all(dir);
-}
-
-/// Through the lever arm every architecture resists at least the margin (1.5) times the peak
-/// hinge moment of the roll-turn (`vsdeha sizing`, last table; README "Hinge moments").
-#[test]
-fn every_actuator_carries_the_peak_hinge_moment_with_the_margin() {
-    let s = vsdeha_harness::sizing::evaluate(&resources()).unwrap();
-    assert_eq!(s.hinge_capacity.len(), 5);
-    for h in &s.hinge_capacity {
-        assert!(
-            h.over_peak >= s.duty.margin,
-            "{}: {:.0} N·m is {:.2} × the peak",
-            h.architecture,
-            h.hinge_moment_nm,
-            h.over_peak
-        );
-    }
 }

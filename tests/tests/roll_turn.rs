@@ -116,8 +116,8 @@ fn the_aircraft_ends_wings_level() {
 }
 
 /// With the EHA of Appendix A (App. A's PI, its pump the 16 cm³/rev the Ch. 4 method designs
-/// for the elevon) the elevons lag their commands (RMS 0.9–1.1°, never within 5 % of the LOE
-/// event) and the aircraft still ends within 3° of wings level (0.8°).
+/// for the elevon) the elevons lag their commands (RMS 1.0–1.2°, never within 5 % of the LOE
+/// event) and the aircraft still ends within 3° of wings level (0.4°).
 #[test]
 fn the_aircraft_ends_wings_level_with_the_eha() {
     let r = run_of("eha");
@@ -177,21 +177,21 @@ fn sha_spends_most_and_the_vsdeha_least() {
 }
 
 /// The thesis's DHA spends more than its DEHA (3.5× against 9.5× less than the SHA). Ours: the
-/// DHA 415 J, the DEHA 1763 J on LOE — the fixed-speed DEHA, sized to reach the rate at the
-/// peak load (2540 rpm), circulates its units' flow through the vent valves all flight (README,
+/// DHA 433 J, the DEHA 1899 J on LOE — the fixed-speed DEHA, sized to reach the rate at the
+/// peak load (2607 rpm), circulates its units' flow through the vent valves all flight (README,
 /// "The roll-turn comparison").
 #[test]
-#[ignore = "miss: the DEHA's idle circulation at its fixed speed puts it above the DHA (1763 J against 415 J on the LOE)"]
+#[ignore = "miss: the DEHA's idle circulation at its fixed speed puts it above the DHA (1899 J against 433 J on the LOE)"]
 fn dha_spends_more_than_the_deha() {
     let (dha, deha) = (loe_hydraulic("dha"), loe_hydraulic("deha"));
     assert!(dha > deha, "DHA {dha:.0} J, DEHA {deha:.0} J");
 }
 
 /// Each LOE saving against the SHA within a factor of two of the thesis's (DHA 3.5×, DEHA 9.5×)
-/// at the nominal SHA (0.5 L/min null leakage, 21 MPa). Ours: DHA 10.0×, DEHA 2.4× (README,
+/// at the nominal SHA (0.5 L/min null leakage, 21 MPa). Ours: DHA 9.6×, DEHA 2.2× (README,
 /// "The roll-turn comparison").
 #[test]
-#[ignore = "miss: DHA 10.0× (thesis 3.5×), DEHA 2.4× (thesis 9.5×) on the LOE"]
+#[ignore = "miss: DHA 9.6× (thesis 3.5×), DEHA 2.2× (thesis 9.5×) on the LOE"]
 fn digital_savings_within_a_factor_of_two_of_the_thesis() {
     for (name, thesis) in [("dha", 3.5), ("deha", 9.5)] {
         let saving = run_of(name).surfaces["LOE"]
@@ -204,12 +204,12 @@ fn digital_savings_within_a_factor_of_two_of_the_thesis() {
     }
 }
 
-/// The VSDEHA's saving, 22× in the thesis. Ours: 47.6× with the elevon pump the Ch. 4 method
-/// designs, 2.16 times the thesis's; the SHA's 0.5 L/min null leakage alone costs 3.0 kJ of its
+/// The VSDEHA's saving, 22× in the thesis. Ours: 48.3× with the elevon pump the Ch. 4 method
+/// designs, 2.20 times the thesis's; the SHA's 0.5 L/min null leakage alone costs 3.0 kJ of its
 /// 4.2 kJ, and at 0.25 L/min the saving is 30× (README, "The roll-turn comparison", and the
 /// sweep).
 #[test]
-#[ignore = "miss: 47.6× against the thesis's 22× (2.16 times)"]
+#[ignore = "miss: 48.3× against the thesis's 22× (2.20 times)"]
 fn vsdeha_saving_within_a_factor_of_two_of_the_thesis() {
     let saving = run_of("vsdeha").surfaces["LOE"]
         .saving_vs_sha_hydraulic

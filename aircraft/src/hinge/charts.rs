@@ -120,13 +120,7 @@ impl DatcomCharts {
 
     /// Parses chart TOML text; `origin` names it in error messages.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, String> {
-        let charts: Self = toml::from_str(text).map_err(|e| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
-                .unwrap_or(0);
-            format!("{origin}: line {line}: {}", e.message())
-        })?;
+        let charts: Self = crate::toml_file::parse(text, origin)?;
         charts.check().map_err(|e| format!("{origin}: {e}"))?;
         Ok(charts)
     }

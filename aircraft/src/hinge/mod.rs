@@ -28,11 +28,13 @@ const HINGE_SWEEP_TOLERANCE_RAD: f64 = 0.1 * std::f64::consts::PI / 180.0;
 
 mod charts;
 mod plain_flap;
+mod planform;
 mod section;
 mod wing;
 
 pub use charts::*;
 pub use plain_flap::*;
+pub use planform::*;
 pub use section::*;
 pub use wing::*;
 

@@ -1,7 +1,7 @@
 //! The method against Digital DATCOM's sample case and our worked example.
 
 use super::charts::interpolate;
-use super::plain_flap::segment_mac_m;
+use super::planform::segment_mac_m;
 use super::*;
 use std::path::Path;
 
@@ -158,8 +158,8 @@ fn datcom_sample_problem_5_case_2() {
         lhl * DEG
     );
     println!("  C_hα {cha:.4e}/deg (DATCOM −3.847e-3), C_hδ {chd:.4e}/deg (DATCOM −9.630e-3)");
-    assert!(((cha - -3.847e-3) / -3.847e-3).abs() < 0.015, "{cha}");
-    assert!(((chd - -9.630e-3) / -9.630e-3).abs() < 0.015, "{chd}");
+    assert!(((cha - -3.847e-3) / -3.847e-3).abs() < 0.01, "{cha}");
+    assert!(((chd - -9.630e-3) / -9.630e-3).abs() < 0.01, "{chd}");
 }
 
 #[test]
