@@ -80,12 +80,14 @@ where
     root.present().map_err(|e| e.to_string())
 }
 
-fn render(stem: &Path, chart: &Chart) -> Result<(), String> {
+/// Draws `chart` as PNG and SVG, its legend closed by the unserved cells' entry.
+fn render(stem: &Path, mut chart: Chart, unserved_label: &str) -> Result<(), String> {
     if !fonts_ready() {
         eprintln!("warning: no DejaVu Sans font found, heat-maps skipped");
         return Ok(());
     }
-    png_and_svg!(stem, (1000, 620), |root| draw(root, chart))
+    chart.legend.push((unserved_label.into(), UNSERVED));
+    png_and_svg!(stem, (1000, 620), |root| draw(root, &chart))
 }
 
 /// The selection map, one colour a combination; `labels[k]` names unit k (bit k).
@@ -101,7 +103,7 @@ pub fn selection(
         c => PALETTE[(c as usize - 1) % PALETTE.len()],
     };
     let n = 1usize << labels.len();
-    let mut legend: Vec<(String, RGBColor)> = (1..n)
+    let legend: Vec<(String, RGBColor)> = (1..n)
         .map(|c| {
             let name: Vec<&str> = (0..labels.len())
                 .filter(|k| c & (1 << k) != 0)
@@ -113,17 +115,14 @@ pub fn selection(
             )
         })
         .collect();
-    legend.push(("not served (speed range)".into(), UNSERVED));
-    render(
-        stem,
-        &Chart {
-            title,
-            maps,
-            colour: &colour,
-            legend_title: "combination, cm³/rev",
-            legend,
-        },
-    )
+    let chart = Chart {
+        title,
+        maps,
+        colour: &colour,
+        legend_title: "combination, cm³/rev",
+        legend,
+    };
+    render(stem, chart, "not served (speed range)")
 }
 
 /// The efficiency map in bands of 0.1.
@@ -135,7 +134,7 @@ pub fn efficiency(stem: &Path, title: &str, maps: &PumpMaps) -> Result<(), Strin
             UNSERVED
         }
     };
-    let mut legend: Vec<(String, RGBColor)> = (0..10)
+    let legend: Vec<(String, RGBColor)> = (0..10)
         .map(|k| {
             let lo = k as f64 / 10.0;
             (
@@ -144,15 +143,12 @@ pub fn efficiency(stem: &Path, title: &str, maps: &PumpMaps) -> Result<(), Strin
             )
         })
         .collect();
-    legend.push(("not served".into(), UNSERVED));
-    render(
-        stem,
-        &Chart {
-            title,
-            maps,
-            colour: &colour,
-            legend_title: "efficiency",
-            legend,
-        },
-    )
+    let chart = Chart {
+        title,
+        maps,
+        colour: &colour,
+        legend_title: "efficiency",
+        legend,
+    };
+    render(stem, chart, "not served")
 }
