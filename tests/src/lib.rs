@@ -142,11 +142,22 @@ pub fn packaged_fmu() -> PathBuf {
     packaged("vsdeha")
 }
 
-/// A copy of the packaged FMU with `edit` applied to each (name, bytes) entry; `None` drops it.
+/// A copy of the packaged `vsdeha.fmu` with `edit` applied to each (name, bytes) entry; `None`
+/// drops it.
 pub fn edited_fmu(name: &str, edit: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>) -> PathBuf {
+    edited("vsdeha", name, edit)
+}
+
+/// A copy of the packaged FMU `identifier` with `edit` applied to each (name, bytes) entry;
+/// `None` drops it. The copy is `<identifier>-<name>.fmu` beside the packaged one.
+pub fn edited(
+    identifier: &str,
+    name: &str,
+    edit: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>,
+) -> PathBuf {
     use std::io::{Read, Write};
-    let src = packaged_fmu();
-    let dst = src.with_file_name(format!("{name}.fmu"));
+    let src = packaged(identifier);
+    let dst = src.with_file_name(format!("{identifier}-{name}.fmu"));
     let mut zin = zip::ZipArchive::new(std::fs::File::open(&src).unwrap()).unwrap();
     let mut zout = zip::ZipWriter::new(std::fs::File::create(&dst).unwrap());
     for i in 0..zin.len() {

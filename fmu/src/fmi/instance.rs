@@ -282,28 +282,40 @@ impl Instance {
     }
 
     /// Checks a set call, then writes each value with `write`; a value the model refuses is an
-    /// error, one it clamps a warning.
+    /// error, one it clamps a warning. All or nothing: when a value is refused, those the call
+    /// wrote before it are put back (read with `read` before writing), so a refused call
+    /// changes no variable.
     fn set_values<T: Copy>(
         &mut self,
         call: &str,
         t: VarType,
         vrs: &[u32],
         values: &[T],
+        read: fn(&mut dyn FmuModel, u32) -> T,
         write: fn(&mut dyn FmuModel, u32, T) -> SetOutcome,
     ) -> Status {
         if let Err(s) = self.check_set(call, vrs, t) {
             return s;
         }
         let mut status = Status::Ok;
+        let mut written: Vec<(u32, T)> = Vec::new();
         for (vr, v) in vrs.iter().zip(values) {
+            let before = read(self.model.as_mut(), *vr);
             match write(self.model.as_mut(), *vr, *v) {
                 Ok(None) => {}
                 Ok(Some(w)) => {
                     self.log(Status::Warning, "logStatusWarning", &format!("{call}: {w}"));
                     status = Status::Warning;
                 }
-                Err(e) => return self.error(format!("{call}: {e}")),
+                Err(e) => {
+                    // the earlier values were accepted, so their previous ones are too
+                    for &(r, old) in written.iter().rev() {
+                        let _ = write(self.model.as_mut(), r, old);
+                    }
+                    return self.error(format!("{call}: {e}"));
+                }
             }
+            written.push((*vr, before));
         }
         status
     }
@@ -317,9 +329,14 @@ impl Instance {
                 "fmi2SetReal: value reference {vr} set to {v}: values must be finite"
             ));
         }
-        self.set_values("fmi2SetReal", VarType::Real, vrs, values, |m, r, v| {
-            m.set_real(r, v)
-        })
+        self.set_values(
+            "fmi2SetReal",
+            VarType::Real,
+            vrs,
+            values,
+            |m, r| m.get_real(r),
+            |m, r, v| m.set_real(r, v),
+        )
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
@@ -328,6 +345,7 @@ impl Instance {
             VarType::Integer,
             vrs,
             values,
+            |m, r| m.get_integer(r),
             |m, r, v| m.set_integer(r, v),
         )
     }
@@ -338,6 +356,7 @@ impl Instance {
             VarType::Boolean,
             vrs,
             values,
+            |m, r| m.get_boolean(r),
             |m, r, v| m.set_boolean(r, v),
         )
     }
