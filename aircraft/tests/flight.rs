@@ -27,6 +27,10 @@ fn scenario(bank_deg: f64, duration: f64, hold_altitude: bool) -> RollTurn {
     s
 }
 
+/// The trim at M 0.5 / 1000 m closes its equations, at an α the lift balance brackets by hand:
+/// W = 9100 kg × 9.80665 = 89.24 kN on q̄·S = 15.73 kPa × 45 m² needs C_L ≈ 0.126, which the
+/// clean table reaches between α 2° (0.105) and 4° (0.217). (ADMIRE's own trim, 2.53°, is held
+/// in `admire.rs`.)
 #[test]
 fn trim_residuals_vanish() {
     let t = trim(&data(), 0.5, 1000.0).unwrap();
@@ -34,7 +38,7 @@ fn trim_residuals_vanish() {
         assert!(r < 1e-6, "{:?}", t.residual);
     }
     assert!(
-        (2.0..6.0).contains(&t.alpha_rad.to_degrees()) || t.alpha_rad.to_degrees() > 1.0,
+        (2.0..4.0).contains(&t.alpha_rad.to_degrees()),
         "α {}",
         t.alpha_rad.to_degrees()
     );

@@ -83,6 +83,16 @@ pub fn idle_power_w(model: MotorModelKind, suction_pa: f64) -> f64 {
     (a.state.energy.electrical_j() - e0) / 3.0
 }
 
+/// A characterisation pin: `got` within `band` (relative) of our figure `pinned`, the figure the
+/// README quotes beside a thesis target that is missed. A change that moves it fails here.
+pub fn assert_pinned(what: &str, got: f64, pinned: f64, band: f64) {
+    assert!(
+        (got - pinned).abs() <= band * pinned.abs(),
+        "{what}: {got:.4} moved from our {pinned} (± {:.1} %): update the README with it",
+        band * 100.0
+    );
+}
+
 /// Relative difference.
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()

@@ -1,5 +1,5 @@
 //! `vsdeha aircraft`: the trim and the model's coefficients and derivatives as JSON, the
-//! derivatives taken through the aerodynamics function by central differences (issue 10).
+//! derivatives taken through the aerodynamics function by central differences.
 
 use vsdeha_harness::aircraft_report::{report, AircraftArgs};
 use vsdeha_tests::resources;
@@ -12,7 +12,7 @@ fn args(alpha: Vec<f64>) -> AircraftArgs {
     }
 }
 
-/// Every key the issue names is there, with a number.
+/// Every key the report promises is there, with a number.
 #[test]
 fn the_report_has_the_trim_and_every_derivative() {
     let r = report(&resources(), &args(vec![0.0, 4.0, 8.0])).unwrap();

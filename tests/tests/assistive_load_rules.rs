@@ -1,10 +1,10 @@
 //! The assistive-load block (§5.5.4) inside the running actuator: with the direction read as
-//! the position error in µm (issue 12 §5), every one of Table 5.4's fifteen rules fires on a
+//! the position error in µm (README, "Modelling choices"), every one of Table 5.4's fifteen rules fires on a
 //! short bench sequence — the dead-zone rules 9 and 12–15 while the rod rests at its
 //! reference, the others while it moves forward and backward — under compression, tension and
 //! no load. With the old reading (the flow demand in cm³/min) rules 9 and 12–15 never fired.
 
-use vsdeha::control::assistive_load::{firing_strengths, RULES};
+use vsdeha::control::assistive_load::{firing_strengths, infer, RULES, THRESHOLD};
 use vsdeha::vsdeha::{RodInput, Vsdeha, VsdehaData};
 use vsdeha_tests::{config, resources};
 
@@ -42,6 +42,55 @@ fn every_rule_of_table_5_4_fires_on_the_bench() {
             "rule {} ({:?}) fired at most {w:.3}",
             r + 1,
             RULES[r]
+        );
+    }
+}
+
+/// Rows of a data file typed from the thesis: comma-separated fields, `#` lines and the header
+/// skipped.
+fn thesis_rows(file: &str) -> Vec<Vec<String>> {
+    let path = resources().join("thesis").join(file);
+    std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .skip(1)
+        .map(|l| l.split(',').map(|f| f.trim().to_string()).collect())
+        .collect()
+}
+
+/// Table 5.4 read from the thesis's own rows (`resources/thesis/table_5_4_rules.csv`), not from
+/// the model's table: each rule's two inputs at their Table 5.3 peaks
+/// (`table_5_3_membership.csv`) make the inference give that rule's consequent (the output
+/// classed as the thesis reads it: On above its 0.6 threshold, Off below 0.4, else DZ). At
+/// those peaks no other rule with another consequent fires, so each row is checked on its own.
+#[test]
+fn each_rule_of_table_5_4_gives_the_thesis_consequent() {
+    let peaks = thesis_rows("table_5_3_membership.csv");
+    let peak = |input: &str, name: &str| -> f64 {
+        peaks
+            .iter()
+            .find(|r| r[0] == input && r[1] == name)
+            .unwrap_or_else(|| panic!("Table 5.3 has no {input} {name}"))[3]
+            .parse()
+            .unwrap()
+    };
+    let rules = thesis_rows("table_5_4_rules.csv");
+    assert_eq!(rules.len(), 15);
+    for r in &rules {
+        let (load, direction) = (peak("external_load", &r[1]), peak("direction", &r[2]));
+        let y = infer(load, direction);
+        let got = if y > THRESHOLD {
+            "On"
+        } else if y < 0.4 {
+            "Off"
+        } else {
+            "DZ"
+        };
+        assert_eq!(
+            got, r[3],
+            "rule {}: {} N and {} µm infer {y:.3}",
+            r[0], load, direction
         );
     }
 }

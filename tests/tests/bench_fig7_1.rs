@@ -56,12 +56,34 @@ fn ramp_at_3_mm_s_moves_in_discrete_steps() {
     assert!(r.zero_units_fraction > 0.05, "{r:?}");
 }
 
-/// §7.2.1: the assistive-load block saves energy (thesis: −3.2 %, measured).
+/// §7.2.1: the assistive-load block saves electrical energy (the sign; the size is below).
 #[test]
 fn assistive_load_block_saves_electrical_energy() {
     let on = case("assistive-load-on").energy.electrical_j();
     let off = case("assistive-load-off").energy.electrical_j();
     assert!(on < off, "on {on:.0} J, off {off:.0} J");
+}
+
+fn assistive_load_saving() -> f64 {
+    let on = case("assistive-load-on").energy.electrical_j();
+    let off = case("assistive-load-off").energy.electrical_j();
+    1.0 - on / off
+}
+
+/// §7.2.1 measures the block's saving at 3.2 % of the electrical energy; within a factor of
+/// two of it.
+#[test]
+#[ignore = "miss: 0.36 % against the thesis's 3.2 % (README, 'Against the thesis')"]
+fn assistive_load_block_saves_like_the_thesis() {
+    let s = assistive_load_saving();
+    assert!((0.016..=0.064).contains(&s), "{:.2} %", 100.0 * s);
+}
+
+/// Our saving, 0.36 % of the electrical energy, pinned within ±15 % (it is the difference of
+/// two totals ~280 times larger).
+#[test]
+fn assistive_load_saving_pin() {
+    vsdeha_tests::assert_pinned("saving", assistive_load_saving(), 0.0036, 0.15);
 }
 
 /// Figure 7.14: without the block, the assistive load overshoots the backward steps.
@@ -74,7 +96,7 @@ fn without_the_block_backward_steps_overshoot() {
 
 /// Figure 7.2c: the 0.05 m design step settles in 0.875 s (simulated) / 0.926 s (measured).
 #[test]
-#[ignore = "thesis target not reached: 1.42 s (see the issue note; P-loop time constant A/K = 0.49 s)"]
+#[ignore = "thesis target not reached: 1.42 s (README, 'Against the thesis'; P-loop time constant A/K = 0.49 s)"]
 fn design_step_settles_like_the_thesis() {
     let t = step(case("assistive-load-on"), 0.05)
         .settling_time_s
@@ -84,12 +106,24 @@ fn design_step_settles_like_the_thesis() {
 
 /// Figure 7.2a: the 0.02 m step settles in 0.64 s (simulated) / 0.55 s (measured).
 #[test]
-#[ignore = "thesis target not reached: 1.27 s (see the issue note)"]
+#[ignore = "thesis target not reached: 1.27 s (README, 'Against the thesis')"]
 fn small_step_settles_like_the_thesis() {
     let t = step(case("assistive-load-on"), 0.02)
         .settling_time_s
         .unwrap();
     assert!((0.45..=0.80).contains(&t), "{t} s");
+}
+
+/// Our settling times beside the two misses above: the 0.05 m step 1.42 s, the 0.02 m step
+/// 1.27 s (±2 %, two samples of the 10 ms output).
+#[test]
+fn bench_settling_pin() {
+    for (amplitude, ours) in [(0.05, 1.42), (0.02, 1.27)] {
+        let t = step(case("assistive-load-on"), amplitude)
+            .settling_time_s
+            .unwrap();
+        vsdeha_tests::assert_pinned(&format!("{amplitude} m step"), t, ours, 0.02);
+    }
 }
 
 /// Every step of the cycle settles (the locker stops the rod within 1 mm of the reference).

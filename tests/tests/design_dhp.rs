@@ -210,7 +210,7 @@ fn the_tool_reproduces_the_shipped_bench_maps() {
 }
 
 #[test]
-#[ignore = "thesis target not reached: 75 % of Table 6.3 cells (issue asks 85 %)"]
+#[ignore = "thesis target not reached: 75 % of Table 6.3 cells (target 85 %)"]
 fn bench_pump_reproduces_table_6_3_in_85_percent_of_cells() {
     let c = bench_check();
     assert!(
@@ -224,6 +224,20 @@ fn bench_pump_reproduces_table_6_3_in_85_percent_of_cells() {
 fn bench_pump_reproduces_table_6_5_within_0_05() {
     let c = bench_check();
     assert!(c.table_6_5_within_0_05_fraction >= 1.0, "{c:?}");
+}
+
+/// Our figures beside the two misses above: 108 of 144 cells agree with Table 6.3 (exactly),
+/// 12 of 144 efficiencies within 0.05 of Table 6.5 (exactly), 0.114 below it on average (±2 %).
+#[test]
+fn bench_pump_tables_pin() {
+    let c = bench_check();
+    assert_eq!(c.table_6_3_and_6_4.selection_agree, 108, "{c:?}");
+    assert_eq!(
+        (c.table_6_5_within_0_05_fraction * 144.0).round(),
+        12.0,
+        "{c:?}"
+    );
+    vsdeha_tests::assert_pinned("mean |Δη|", c.table_6_5_mean_abs_difference, 0.1139, 0.02);
 }
 
 /// The database in resources/ is what `vsdeha pumps` writes: the commercial-like units are the

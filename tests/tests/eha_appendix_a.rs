@@ -180,3 +180,39 @@ fn shaft_to_rod_efficiency_as_section_7_3() {
         );
     }
 }
+
+/// Our figures beside the four misses above, within ±2 % (settling within 2 %): electrical,
+/// shaft and pump energy of each step, the settling times, the holding power, and the
+/// shaft-to-rod efficiency (±0.01).
+#[test]
+fn eha_section_7_3_pin() {
+    let stages_ours = [
+        [1826.0, 759.0, 373.0],
+        [1164.0, 266.0, 88.0],
+        [698.0, 34.0, 10.3],
+    ];
+    let settling_ours = [0.96, 0.85, 0.89];
+    let holding_ours = [421.0, 310.0, 220.0];
+    let efficiency_ours = [0.35, 0.195, 0.07];
+    for (k, c) in runs().into_iter().enumerate() {
+        let s = stages(c);
+        for (j, (got, pinned)) in [s[0], s[1], s[2]]
+            .into_iter()
+            .zip(stages_ours[k])
+            .enumerate()
+        {
+            vsdeha_tests::assert_pinned(&format!("{} stage {j}", c.name), got, pinned, 0.02);
+        }
+        let t = c.steps[0].settling_time_s.unwrap();
+        vsdeha_tests::assert_pinned(&format!("{} settling", c.name), t, settling_ours[k], 0.02);
+        let p = holding_power(c);
+        vsdeha_tests::assert_pinned(&format!("{} holding", c.name), p, holding_ours[k], 0.02);
+        let eta = s[4] / s[1];
+        assert!(
+            (eta - efficiency_ours[k]).abs() <= 0.01,
+            "{}: shaft to rod {eta:.3}, pinned at {}",
+            c.name,
+            efficiency_ours[k]
+        );
+    }
+}

@@ -72,6 +72,34 @@ fn settling_within_25_percent_of_section_7_3() {
     }
 }
 
+/// Our Table 7.3 figures beside the misses (dq drive, then the reduced one): electrical,
+/// shaft and cylinder hydraulic energy of each step, J, within ±2 %; settling times within 2 %.
+#[test]
+fn table_7_3_and_settling_pin() {
+    let dq = [
+        [1354.0, 480.0, 263.0],
+        [879.0, 130.0, 56.6],
+        [708.0, 25.6, 4.2],
+    ];
+    let reduced = [[1337.0, 479.0], [852.0, 130.0], [674.0, 25.4]];
+    for (c, ours) in runs().into_iter().zip(dq) {
+        let s = stages(c);
+        for (k, (got, pinned)) in [s[0], s[1], s[3]].into_iter().zip(ours).enumerate() {
+            vsdeha_tests::assert_pinned(&format!("{} stage {k}", c.name), got, pinned, 0.02);
+        }
+    }
+    for (c, ours) in reduced_runs().into_iter().zip(reduced) {
+        let s = stages(c);
+        for (k, (got, pinned)) in [s[0], s[1]].into_iter().zip(ours).enumerate() {
+            vsdeha_tests::assert_pinned(&format!("{} stage {k}", c.name), got, pinned, 0.02);
+        }
+    }
+    for (c, ours) in runs().into_iter().zip([1.055, 0.800, 0.575]) {
+        let t = c.steps[0].settling_time_s.unwrap();
+        vsdeha_tests::assert_pinned(&format!("{} settling", c.name), t, ours, 0.02);
+    }
+}
+
 /// The drive model changes the electrical stage only: the reduced drive (§7.1) and the dq
 /// machine deliver the same pump, cylinder and load energies within 2 % on every step, so
 /// Table 7.3 can be read with either (README, "VSDEHA against §7.3").

@@ -83,7 +83,16 @@ fn a_state_saved_by_one_model_is_refused_by_another() {
     Common::reset(&mut v).unwrap();
     start(&mut v);
     let bad = v.deserialize_fmu_state(&corrupt).unwrap();
-    let _ = v.set_fmu_state(&bad);
+    assert!(
+        v.set_fmu_state(&bad).ok().is_err(),
+        "a state with a byte flipped was accepted"
+    );
+    // refused whole: the instance, reset, runs on as a fresh one
+    Common::reset(&mut v).unwrap();
+    start(&mut v);
+    assert!(run(&mut v, 0.0, 10, 0.05, 0.0)
+        .iter()
+        .all(|d| d.is_finite()));
 }
 
 /// ADMIRE's actuator on a −4.6° step (the thesis's LOE event): 5 % of the step is reached at

@@ -18,7 +18,7 @@ fn spring_step(cfg: VsdehaConfig) -> Vsdeha {
     a
 }
 
-/// Halving the hydraulic step, and separately the dq sub-step, moves every stage energy by
+/// Halving the hydraulic step, and separately quartering the dq sub-step, moves every stage energy by
 /// less than 1 % and the end position by less than 0.1 mm.
 #[test]
 fn halving_the_steps_barely_moves_the_energies() {

@@ -74,20 +74,29 @@ fn dha_config() -> DhaConfig {
     DhaConfig::load(&resources().join("dha/dha.toml")).unwrap()
 }
 
-/// The 81 connections give exactly Σ ±A_i·p_line(i), computed here independently, all
-/// different; the extremes are the high line on one side against the low line on the other.
+/// The 81 connections' forces, against values worked by hand from `dha.toml` (areas A–D
+/// 1.22538, 0.87282, 0.55146, 1.05066 e-3 m², A and C extending; lines 1 / 13 / 21 MPa;
+/// connection k = 27·l_A + 9·l_B + 3·l_C + l_D): F = A_A·p_A − A_B·p_B + A_C·p_C − A_D·p_D.
+/// All 81 differ, and the largest is the high line on A + C against the low one on B + D.
 #[test]
 fn dha_force_levels_are_the_line_area_combinations() {
     let c = dha_config();
     let levels = ForceLevels::new(&c.cylinder, &c.line_pressures_pa);
     assert_eq!(levels.forces_n.len(), LEVELS);
-    let a = c.cylinder.areas_m2;
-    let p = c.line_pressures_pa;
-    for (k, lines) in levels.lines.iter().enumerate() {
-        let f = a[0] * p[lines[0]] - a[1] * p[lines[1]] + a[2] * p[lines[2]] - a[3] * p[lines[3]];
+    for (k, lines, by_hand) in [
+        (0, [0, 0, 0, 0], -146.64),
+        (5, [0, 0, 1, 2], -14_542.32),
+        (20, [0, 2, 0, 2], -38_616.24),
+        (40, [1, 1, 1, 1], -1_906.32),
+        (60, [2, 0, 2, 0], 35_390.16),
+        (67, [2, 1, 1, 1], 7_896.72),
+        (80, [2, 2, 2, 2], -3_079.44),
+    ] {
+        assert_eq!(levels.lines[k], lines, "connection {k}");
         assert!(
-            (levels.forces_n[k] - f).abs() <= 1e-9 * f.abs().max(1.0),
-            "{lines:?}"
+            (levels.forces_n[k] - by_hand).abs() <= 0.01,
+            "connection {k}: {} N, by hand {by_hand} N",
+            levels.forces_n[k]
         );
     }
     let mut sorted = levels.forces_n.clone();
@@ -96,8 +105,7 @@ fn dha_force_levels_are_the_line_area_combinations() {
         sorted.windows(2).all(|w| w[1] - w[0] > 1.0),
         "81 distinct levels"
     );
-    let top = (a[0] + a[2]) * p[2] - (a[1] + a[3]) * p[0];
-    assert!((sorted[LEVELS - 1] - top).abs() < 1e-6);
+    assert!((sorted[LEVELS - 1] - 35_390.16).abs() <= 0.01);
 }
 
 /// A connection held against its own force: after the valves open the chambers sit at their
@@ -156,9 +164,16 @@ fn deha() -> Deha {
     Deha::new(c, &data, 0.02, 4000.0)
 }
 
-/// A DEHA moves at one of its table's velocities: with a selection held (controller out), the
-/// rod settles at the q/A_net the controller predicts for it, within 5 % — with and without
-/// regeneration — and the table is a finite set of separate values.
+/// A DEHA moves at one of a finite set of velocities. With a selection held (controller out)
+/// against 4000 N the rod settles within 5 % of q/A_net worked by hand from `deha.toml` (areas
+/// A–D 2.43505, 1.73445, 1.09585, 2.08785 e-3 m², A and C extending, 273 rad/s, 1 MPa return)
+/// and the units' curves (`pumps/units.toml`, q = a(Δp)·ω + b(Δp)), the pump line's pressure
+/// p = (F + p_T·A_return)/A_net:
+/// - the 4 cm³/rev unit on A + C (A_net 3.5309e-3 m², 2.215 MPa): 0.0471 m/s;
+/// - 2.5 cm³/rev on A alone, C to the return (2.43505e-3 m², 2.762 MPa): 0.0404 m/s;
+/// - 6 cm³/rev on A + B + C, regenerating (1.79645e-3 m², 3.389 MPa): 0.1353 m/s;
+///
+/// each below its nameplate q/A (0.0492, 0.0446, 0.1451 m/s: leakage only takes flow away).
 #[test]
 fn deha_velocities_are_discrete() {
     let probe = deha();
@@ -170,22 +185,19 @@ fn deha_velocities_are_discrete() {
             .position(|s| s.units == units && s.chambers_on_pump == chambers)
             .unwrap()
     };
-    // A + C on the pump line with the 4 cm³/rev unit; A alone (C to the return); A + B + C
-    // (regeneration: B's outflow joins the pump's)
-    for k in [
-        find(0b010, 0b0101),
-        find(0b001, 0b0001),
-        find(0b100, 0b0111),
+    for (k, by_hand, nameplate) in [
+        (find(0b010, 0b0101), 0.0471, 0.0492),
+        (find(0b001, 0b0001), 0.0404, 0.0446),
+        (find(0b100, 0b0111), 0.1353, 0.1451),
     ] {
         let mut a = deha();
         a.state.selection = Some(a.levels.selections[k]);
         a.state.next_control_s = 1.0e9;
         a.advance(0.15, &hold(0.05, 4000.0)).unwrap();
-        let (predicted, _) = a.level_velocity(k, 4000.0);
         let v = a.rod_velocity_m_s();
         assert!(
-            (v / predicted - 1.0).abs() < 0.05,
-            "selection {:?}: {v:.4} m/s against the table's {predicted:.4}",
+            (v / by_hand - 1.0).abs() < 0.05 && v < nameplate,
+            "selection {:?}: {v:.4} m/s against {by_hand} by hand (nameplate {nameplate})",
             a.levels.selections[k]
         );
     }
@@ -256,23 +268,63 @@ fn sized_architectures_meet_the_elevon_duty() {
     );
 }
 
-/// The VSDEHA and the EHA carry the thesis's §7.3 aircraft-class cylinder and the pumps the
-/// Ch. 4 method designs for the elevon (`design-dhp`: 1.2 / 4 / 11 and 16 cm³/rev). At the
-/// useful force they reach 1.35 and 1.33 times the elevon rate at their top speed (§7.3's 3 + 6
-/// and 9 cm³/rev reached 0.65 and 0.67 of the older, smaller duty); their reliefs carry 1.03
-/// times the design force.
+/// The VSDEHA and the EHA carry the thesis's §7.3 aircraft-class cylinder (2.372e-3 m²) and
+/// the pumps the Ch. 4 method designs for the elevon (`design-dhp`: 1.2 / 4 / 11 and
+/// 16 cm³/rev). Worked by hand at the useful force (34.2 kN, 14.42 MPa on the piston): the
+/// VSDEHA's units at the maps' 168.6 rad/s give 4.201e-4 m³/s, 1.353 times the 0.1309 m/s
+/// elevon rate; the EHA's unit at 167.55 rad/s 4.122e-4 m³/s, 1.328 times; both reliefs
+/// (15 MPa across the piston) carry 35.58 kN, 1.014 times the 35.08 kN design force. (§7.3's
+/// 3 + 6 and 9 cm³/rev reached 0.65 and 0.67 of an older, smaller duty.)
 #[test]
 fn vsdeha_and_eha_reach_the_elevon_rate_at_the_peak_load() {
     let s = vsdeha_harness::sizing::evaluate(&resources()).unwrap();
-    for c in s
-        .checks
-        .iter()
-        .filter(|c| ["vsdeha", "eha"].contains(&c.architecture))
-    {
+    let ratio = |architecture: &str, quantity_starts: &str| {
+        s.checks
+            .iter()
+            .find(|c| c.architecture == architecture && c.quantity.starts_with(quantity_starts))
+            .unwrap_or_else(|| panic!("{architecture}: no check '{quantity_starts}…'"))
+            .ratio
+    };
+    for (architecture, quantity, lo, hi) in [
+        ("vsdeha", "velocity", 1.34, 1.36),
+        ("eha", "velocity", 1.32, 1.34),
+        ("vsdeha", "force", 1.01, 1.02),
+        ("eha", "force", 1.01, 1.02),
+    ] {
+        let r = ratio(architecture, quantity);
         assert!(
-            c.meets,
-            "{} {}: {} < {}",
-            c.architecture, c.quantity, c.shipped, c.required
+            (lo..=hi).contains(&r),
+            "{architecture} {quantity}: {r:.4} of the requirement"
+        );
+    }
+}
+
+/// Through the lever arm every architecture resists at least the margin (1.5) times the peak
+/// hinge moment of the roll-turn (`vsdeha sizing`, last table), worked by hand: SHA ⅔ × 20 MPa
+/// × 2.65e-3 m² = 35.3 kN, 1.55; DHA 35.39 kN, 1.55; DEHA 18 MPa on A + C less 1 MPa on B + D,
+/// 59.7 kN, 2.62; VSDEHA and EHA 35.58 kN, 1.56. (`roll_turn.rs` holds the sizing file's peak
+/// to the run.)
+#[test]
+fn every_actuator_carries_the_peak_hinge_moment_with_the_margin() {
+    let s = vsdeha_harness::sizing::evaluate(&resources()).unwrap();
+    assert_eq!(s.hinge_capacity.len(), 5);
+    for (architecture, by_hand) in [
+        ("sha", 1.550),
+        ("dha", 1.552),
+        ("deha", 2.620),
+        ("vsdeha", 1.561),
+        ("eha", 1.561),
+    ] {
+        let h = s
+            .hinge_capacity
+            .iter()
+            .find(|h| h.architecture == architecture)
+            .unwrap();
+        assert!(
+            h.over_peak >= s.duty.margin && (h.over_peak - by_hand).abs() <= 0.005,
+            "{architecture}: {:.0} N·m is {:.3} × the peak (by hand {by_hand})",
+            h.hinge_moment_nm,
+            h.over_peak
         );
     }
 }
@@ -337,4 +389,47 @@ fn unknown_keys_in_any_configuration_are_refused_with_their_line() {
         );
     }
     let _ = std::fs::remove_dir_all(dir);
+}
+
+/// §5.2's design point worked by hand for a round duty (1000 N·m, margin 1.5, 0.1 m/rad,
+/// 90°/s, ±30°, 20 kg, 1000 N·s/m, t_s 0.2 s, 1 MPa return): F_u = 1.5 × 1000 / 0.1 = 15 kN;
+/// v_max = π/2 × 0.1 = 0.15708 m/s; x_max = π/6 × 0.1 = 0.05236 m; ω_n = 6 / 0.2 = 30 rad/s;
+/// a_max = x_max·ω_n² = 47.124 m/s²; F_u + B·v_max = 15 157.08 N; F_u + M·a_max = 15 942.48 N,
+/// the design force; the SHA at 21 MPa then needs A = F_d / (⅔ × 20 MPa) = 1.19569e-3 m² and
+/// A·v_max = 1.87818e-4 m³/s through its valve.
+#[test]
+fn design_point_as_worked_by_hand() {
+    let duty = vsdeha::sizing::ElevonDuty {
+        peak_hinge_moment_nm: 1000.0,
+        margin: 1.5,
+        lever_arm_m: 0.1,
+        rate_deg_s: 90.0,
+        deflection_deg: 30.0,
+        moved_mass_kg: 20.0,
+        viscous_friction_ns_m: 1000.0,
+        settling_time_s: 0.2,
+        return_pressure_pa: 1.0e6,
+    };
+    let d = duty.design_point();
+    for (what, got, by_hand) in [
+        ("F_u", d.useful_force_n, 15_000.0),
+        ("v_max", d.max_velocity_m_s, 0.157_079_63),
+        ("x_max", d.max_displacement_m, 0.052_359_88),
+        ("ω_n", d.natural_frequency_rad_s, 30.0),
+        ("a_max", d.max_acceleration_m_s2, 47.123_890),
+        ("F at v_max", d.force_at_max_velocity_n, 15_157.080),
+        ("F at a_max", d.force_at_max_acceleration_n, 15_942.478),
+        ("F_d", d.design_force_n, 15_942.478),
+        ("SHA area", duty.sha_piston_area_m2(21.0e6), 1.195_686e-3),
+        (
+            "SHA valve flow",
+            duty.sha_required_valve_flow_m3_s(21.0e6),
+            1.878_18e-4,
+        ),
+    ] {
+        assert!(
+            (got / by_hand - 1.0).abs() < 1e-6,
+            "{what}: {got} against {by_hand} by hand"
+        );
+    }
 }

@@ -52,7 +52,35 @@ fn flow_curves_reproduce_the_table_cells() {
     let (_, report) = reconstruct_bench(&BenchTables::load(&resources()).unwrap());
     assert!(report.flow_max_error_lpm < 0.2, "{report:?}");
     assert!(report.flow_rms_error_lpm < 0.06, "{report:?}");
-    assert!(report.flow_fit_rejected_cells.len() <= 6);
+}
+
+/// The cells the flow fit leaves out (pressure bar, flow L/min, unit mask) are the four
+/// `reconstruction_report.json` and `pumps/README.md` list; the first cannot be met by any
+/// gear unit: Table 6.3 gives P2 + P3 (10 cm³/rev) at 50 bar / 10 L/min and Table 6.4 994 rpm,
+/// a nameplate flow of 9.94 L/min, below the 10 L/min even before leakage.
+#[test]
+fn the_flow_fit_leaves_out_the_four_listed_cells() {
+    let tables = BenchTables::load(&resources()).unwrap();
+    let (_, report) = reconstruct_bench(&tables);
+    assert_eq!(
+        report.flow_fit_rejected_cells,
+        vec![
+            [50.0, 10.0, 6.0],
+            [40.0, 3.0, 4.0],
+            [20.0, 1.0, 1.0],
+            [30.0, 1.0, 1.0]
+        ]
+    );
+    let speeds =
+        std::fs::read_to_string(resources().join("thesis/table_6_4_speed_rpm.csv")).unwrap();
+    let row = speeds
+        .lines()
+        .find(|l| l.starts_with("50,"))
+        .expect("Table 6.4 row at 50 bar");
+    let rpm: f64 = row.split(',').nth(1 + 10).unwrap().trim().parse().unwrap();
+    assert_eq!(rpm, 994.0, "Table 6.4 at 50 bar, 10 L/min");
+    let nameplate_lpm = (4.0 + 6.0) * rpm / 1000.0;
+    assert!(nameplate_lpm < 10.0, "{nameplate_lpm} L/min");
 }
 
 /// Selection map lookups at table cells: where our map and Table 6.3 pick the same
@@ -64,8 +92,20 @@ fn map_lookups_at_table_cells() {
     assert!(a.speed_within_5pct_fraction >= 0.90, "{a:?}");
 }
 
+/// Our agreement beside the two misses below, exactly (cells are counted): 108 of 144 cells
+/// pick Table 6.3's combination, and in 102 of those the speed is within 5 % of Table 6.4's.
 #[test]
-#[ignore = "thesis target not reached: 75 % of Table 6.3 cells agree (issue asks 85 %)"]
+fn table_6_3_and_6_4_agreement_pin() {
+    let a = compare_with_thesis(&shipped("bench"), &BenchTables::load(&resources()).unwrap());
+    assert_eq!(
+        (a.cells, a.selection_agree, a.speed_within_5pct),
+        (144, 108, 102),
+        "{a:?}"
+    );
+}
+
+#[test]
+#[ignore = "thesis target not reached: 75 % of Table 6.3 cells agree (target 85 %)"]
 fn selection_agrees_with_table_6_3_in_85_percent_of_cells() {
     let a = compare_with_thesis(&shipped("bench"), &BenchTables::load(&resources()).unwrap());
     assert!(a.selection_agree_fraction >= 0.85, "{a:?}");

@@ -116,8 +116,8 @@ fn the_aircraft_ends_wings_level() {
 }
 
 /// With the EHA of Appendix A (App. A's PI, its pump the 16 cm³/rev the Ch. 4 method designs
-/// for the elevon) the elevons lag their commands (RMS 1.0–1.2°, never within 5 % of the LOE
-/// event) and the aircraft still ends within 3° of wings level (0.4°).
+/// for the elevon) the elevons lag their commands — RMS error 0.99–1.19° over the four, the
+/// LOE never within 5 % of its event — and the aircraft still ends within 3° of wings level.
 #[test]
 fn the_aircraft_ends_wings_level_with_the_eha() {
     let r = run_of("eha");
@@ -126,12 +126,20 @@ fn the_aircraft_ends_wings_level_with_the_eha() {
         "ends at {}° of bank",
         r.final_bank_deg
     );
+    for (code, s) in &r.surfaces {
+        assert!(
+            (0.95..=1.25).contains(&s.rms_error_deg),
+            "{code}: RMS {:.3}°",
+            s.rms_error_deg
+        );
+    }
+    assert_eq!(r.surfaces["LOE"].response_time_s, None);
 }
 
-/// The ratios are each actuator's energy over the SHA's on the same surface, and the savings
-/// their inverse; the SHA's own are 1.
+/// A pin of the definition, not evidence: `ratio_to_sha_*` is the energy over the SHA's on the
+/// same surface and `saving_vs_sha_*` its inverse, as the README's table reads them.
 #[test]
-fn ratios_are_energies_over_the_shas() {
+fn ratio_definition_pin() {
     let sha = &run_of("sha").surfaces["LIE"];
     for name in ["vsdeha", "dha", "deha"] {
         let s = &run_of(name).surfaces["LIE"];
@@ -145,14 +153,52 @@ fn ratios_are_energies_over_the_shas() {
     assert_eq!(sha.ratio_to_sha_electrical, Some(1.0));
 }
 
-/// The ideal actuator is lossless: both its inputs are the work on the load.
+/// The sizing duty is this run's: `resources/sizing/elevon.toml`'s peak hinge moment is the
+/// largest of the four elevons' with ADMIRE's ideal actuator (the LIE), to the file's whole
+/// newton-metres, and the other three are the ones its comment gives.
 #[test]
-fn the_ideal_actuator_is_lossless() {
-    let ideal = &run_of("ideal").surfaces["LOE"];
+fn the_sizing_duty_is_the_ideal_actuators_peak_hinge_moment() {
+    let duty = vsdeha::sizing::ElevonDuty::load(&resources().join("sizing/elevon.toml"))
+        .expect("duty loads");
+    let ideal = &run_of("ideal").surfaces;
+    let (code, peak) = ideal
+        .iter()
+        .map(|(c, s)| (c.as_str(), s.peak_hinge_moment_nm))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    assert_eq!(code, "LIE");
     assert!(
-        ideal.energy_electrical_j.is_some()
-            && ideal.energy_electrical_j == ideal.energy_hydraulic_input_j
+        (peak - duty.peak_hinge_moment_nm).abs() <= 0.5,
+        "the run's peak {peak:.2} N·m, the sizing file's {} N·m",
+        duty.peak_hinge_moment_nm
     );
+    for (code, stated) in [("RIE", 967.0), ("LOE", 655.0), ("ROE", 511.0)] {
+        let p = ideal[code].peak_hinge_moment_nm;
+        assert!(
+            (p - stated).abs() <= 0.5,
+            "{code}: {p:.2} N·m, the file says {stated}"
+        );
+    }
+}
+
+/// Our figures beside the three misses below, each within ±2 % (a change that moves one fails
+/// here, and the README's roll-turn table moves with it): LOE hydraulic input SHA 4182 J, DHA
+/// 433 J, DEHA 1899 J, VSDEHA 86.6 J; savings DHA 9.6×, DEHA 2.2×, VSDEHA 48.3×.
+#[test]
+fn loe_energies_and_savings_pin() {
+    for (name, joules, saving) in [
+        ("sha", 4182.0, 1.0),
+        ("dha", 433.0, 9.66),
+        ("deha", 1899.0, 2.20),
+        ("vsdeha", 86.6, 48.3),
+    ] {
+        let e = loe_hydraulic(name);
+        let s = run_of(name).surfaces["LOE"]
+            .saving_vs_sha_hydraulic
+            .unwrap();
+        assert!((e / joules - 1.0).abs() <= 0.02, "{name}: {e:.1} J");
+        assert!((s / saving - 1.0).abs() <= 0.02, "{name}: {s:.2}×");
+    }
 }
 
 /// §7.4.1's ordering, where the model holds it: the SHA's hydraulic input (null leakage at a

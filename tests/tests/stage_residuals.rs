@@ -1,7 +1,7 @@
-//! Issue 12 §1: an energy balance that can fail, stage by stage. Every case of every shipped
+//! An energy balance that can fail, stage by stage. Every case of every shipped
 //! bench scenario (the Figure 7.1 cycle, the §7.3 cases of the VSDEHA and the EHA, each with
 //! the reduced and the dq drive) closes every conversion stage to 0.1 % of the energy entering it, the
-//! hydraulic stage to 1 % of the cylinder's hydraulic energy as the issue asks; the reduced
+//! hydraulic stage to 1 % of the cylinder's hydraulic energy; the reduced
 //! drive's electrical stage is closed by its own definition and reported as such (`None`).
 
 use vsdeha::bench::{case_config, eha_case_config, BenchActuator, Case};
@@ -95,11 +95,12 @@ fn the_volumes_integration_term_shrinks_with_the_step() {
     assert!((0.35..0.75).contains(&ratio), "halved step: ×{ratio:.2}");
 }
 
-/// Issue 12 §2: every stage's energy split by the sign of its power adds back up to the signed
-/// integral of eq. 7.1–7.5; with an assistive load the cylinder and the load return energy
-/// (which the signed integral subtracts and the gross one does not).
+/// A pin of the bookkeeping, not evidence: every stage's energy split by the sign of its
+/// power adds back up to the signed integral of eq. 7.1–7.5 (the ledger books both from the
+/// same p·dt); with an assistive load the cylinder and the load return energy. The evidence is
+/// `work_on_the_load_as_measured_at_the_rod` below.
 #[test]
-fn gross_and_returned_parts_add_up_to_the_signed_energies() {
+fn gross_and_returned_parts_pin() {
     for c in run_all("bench-fig7-1.toml") {
         let e = &c.energy;
         let p = e.stage_parts();
@@ -132,5 +133,47 @@ fn gross_and_returned_parts_add_up_to_the_signed_energies() {
             "{}: the bench's load drives the rod back part of the cycle",
             c.name
         );
+    }
+}
+
+/// The Figure 7.1 cycle's load is a constant 1500 N against extension, so the work on it is
+/// 1500 N times the rod's travel: forward while it extends, returned while the load drives it
+/// back. Measured here from the rod positions the case records at every control sample (1 ms;
+/// not from the ledger), against the ledger's cylinder-mechanical forward and returned parts:
+/// within 2 % (a reversal inside a sample is what the samples miss).
+#[test]
+fn work_on_the_load_as_measured_at_the_rod() {
+    let force_n = 1500.0;
+    let mut scenario = vsdeha_tests::scenario("bench-fig7-1.toml");
+    scenario.output_interval_s = 1e-3;
+    for case in &scenario.cases {
+        let c = vsdeha::bench::run_case(&resources(), &scenario, case, &mut |_| {}).unwrap();
+        let x = c.columns.iter().position(|n| n == "position_m").unwrap();
+        let f = c
+            .columns
+            .iter()
+            .position(|n| n == "external_force_n")
+            .unwrap();
+        assert!(c.rows.iter().all(|r| r[f] == force_n), "{}: load", c.name);
+        let (mut out, mut back) = (0.0, 0.0);
+        for w in c.rows.windows(2) {
+            let dx = w[1][x] - w[0][x];
+            if dx > 0.0 {
+                out += force_n * dx;
+            } else {
+                back -= force_n * dx;
+            }
+        }
+        let p = c.energy.stage_parts().cylinder_mechanical;
+        for (what, measured, booked) in [
+            ("forward", out, p.forward_j),
+            ("returned", back, p.returned_j),
+        ] {
+            assert!(
+                (measured / booked - 1.0).abs() <= 0.02,
+                "{} {what}: 1500 N × travel {measured:.2} J, ledger {booked:.2} J",
+                c.name
+            );
+        }
     }
 }

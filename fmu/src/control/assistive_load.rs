@@ -207,24 +207,6 @@ pub fn is_assistive(external_load_n: f64, position_error_m: f64) -> bool {
 mod tests {
     use super::*;
 
-    /// Each rule of Table 5.4 fired alone at the peak of its two inputs gives its consequent.
-    #[test]
-    fn every_rule_of_table_5_4_gives_its_consequent() {
-        let load_peak = [-5000.0, -500.0, 0.0, 500.0, 5000.0];
-        let dir_peak = [-1000.0, 0.0, 1000.0];
-        for (n, &(l, d, o)) in RULES.iter().enumerate() {
-            let y = infer(load_peak[l], dir_peak[d]);
-            let got = if y > THRESHOLD {
-                Output::On
-            } else if y < 0.4 {
-                Output::Off
-            } else {
-                Output::DeadZone
-            };
-            assert_eq!(got, o, "rule {} gives {y}", n + 1);
-        }
-    }
-
     #[test]
     fn bench_compression_load_is_assistive_backwards_only() {
         // 1500 N compression load, rod at rest: p_A·A_A − p_B·A_B ≈ +1500 N (Figure 5.11b/c)
