@@ -546,6 +546,9 @@ fn comparison_plots(
 /// Runs the comparison; returns the run summaries.
 pub fn run(resources: &Path, a: RollTurnArgs) -> Result<Vec<RunSummary>, String> {
     let mut scenario = RollTurn::load(&a.scenario)?;
+    if a.sweep {
+        crate::sweep::check_ranges(&a)?;
+    }
     if let Some(ms) = a.step_ms {
         if !(ms > 0.0 && ms <= 10.0) {
             return Err(format!(

@@ -39,16 +39,10 @@ fn saving(sha: Option<f64>, other: Option<f64>) -> Option<f64> {
     }
 }
 
-/// Flies every SHA variant, writes `sweep.csv` into the output directory and prints the table.
-pub fn run(
-    resources: &Path,
-    a: &RollTurnArgs,
-    data: &AircraftData,
-    scenario: &RollTurn,
-    others: &[RunSummary],
-) -> Result<Vec<SweepRow>, String> {
-    let duty_path = resources.join("sizing/elevon.toml");
-    let duty = ElevonDuty::load(&duty_path).map_err(|e| e.to_string())?;
+/// The sweep's ranges: null leakage in [0, 6] L/min (a Moog 77x-class valve's null leakage is
+/// a fraction of a L/min), supply in (2, 50] MPa (the SHA FMU's declared range). Checked before
+/// anything is flown.
+pub fn check_ranges(a: &RollTurnArgs) -> Result<(), String> {
     for &l in &a.sweep_leakage_lpm {
         if !(l.is_finite() && (0.0..=6.0).contains(&l)) {
             return Err(format!("--sweep-leakage-lpm {l}: must lie in [0, 6] L/min"));
@@ -59,27 +53,67 @@ pub fn run(
             return Err(format!("--sweep-supply-mpa {p}: must lie in (2, 50] MPa"));
         }
     }
+    Ok(())
+}
+
+/// One SHA of the sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variant {
+    pub name: String,
+    pub supply_pressure_mpa: f64,
+    pub null_leakage_lpm: f64,
+    /// the piston §5.2 sizes for this supply, m²
+    pub piston_area_m2: f64,
+}
+
+/// The sweep's grid: every supply (outer) with every leakage (inner), each SHA's piston resized
+/// for its supply by the duty.
+pub fn grid(duty: &ElevonDuty, supplies_mpa: &[f64], leakages_lpm: &[f64]) -> Vec<Variant> {
+    supplies_mpa
+        .iter()
+        .flat_map(|&p| {
+            leakages_lpm.iter().map(move |&l| Variant {
+                name: format!("sha_{p}MPa_{l}Lpm"),
+                supply_pressure_mpa: p,
+                null_leakage_lpm: l,
+                piston_area_m2: duty.sha_piston_area_m2(p * 1e6),
+            })
+        })
+        .collect()
+}
+
+/// Flies every SHA variant, writes `sweep.csv` into the output directory and prints the table.
+pub fn run(
+    resources: &Path,
+    a: &RollTurnArgs,
+    data: &AircraftData,
+    scenario: &RollTurn,
+    others: &[RunSummary],
+) -> Result<Vec<SweepRow>, String> {
+    let duty_path = resources.join("sizing/elevon.toml");
+    let duty = ElevonDuty::load(&duty_path).map_err(|e| e.to_string())?;
+    check_ranges(a)?;
     let sha = resolve("sha", resources, &a.out.join("fmu"))?;
-    let mut specs = Vec::new();
-    for &p in &a.sweep_supply_mpa {
-        for &l in &a.sweep_leakage_lpm {
-            let area = duty.sha_piston_area_m2(p * 1e6);
-            specs.push((
-                p,
-                l,
-                area,
-                ActuatorSpec {
-                    name: format!("sha_{p}MPa_{l}Lpm"),
-                    path: sha.path.clone(),
-                    parameters: vec![
-                        ("supply_pressure".into(), p * 1e6),
-                        ("null_leakage".into(), l * vsdeha::LPM),
-                        ("piston_area".into(), area),
-                    ],
-                },
-            ));
-        }
-    }
+    let specs: Vec<_> = grid(&duty, &a.sweep_supply_mpa, &a.sweep_leakage_lpm)
+        .into_iter()
+        .map(|v| {
+            let spec = ActuatorSpec {
+                name: v.name,
+                path: sha.path.clone(),
+                parameters: vec![
+                    ("supply_pressure".into(), v.supply_pressure_mpa * 1e6),
+                    ("null_leakage".into(), v.null_leakage_lpm * vsdeha::LPM),
+                    ("piston_area".into(), v.piston_area_m2),
+                ],
+            };
+            (
+                v.supply_pressure_mpa,
+                v.null_leakage_lpm,
+                v.piston_area_m2,
+                spec,
+            )
+        })
+        .collect();
     let bar = ProgressBar::new(specs.len() as u64);
     let results: Vec<Result<SweepRow, String>> = specs
         .par_iter()

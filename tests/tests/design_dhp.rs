@@ -300,3 +300,74 @@ fn non_positive_values_are_refused() {
     let err = DesignFile::load(&path).unwrap_err().to_string();
     assert!(err.contains("maps.flow_step_m3_s"), "{err}");
 }
+
+/// Each check of a requirements file refuses what it should, naming the file and the rule:
+/// flows and speeds out of order, a map range upside down or above the system pressure, an
+/// estimate outside (0, 1], no candidate, too many units, sizes given to a pattern that does
+/// not read them.
+#[test]
+fn each_requirement_check_refuses_its_case() {
+    let dir = out_dir("design-checks");
+    let text = std::fs::read_to_string(resources().join("design/appendix-b.toml")).unwrap();
+    let first_candidate = text.find("[[candidate]]").unwrap();
+    for (what, bad, expected) in [
+        (
+            "flows out of order",
+            text.replace("max_flow_m3_s = 2.6667e-4", "max_flow_m3_s = 1.0e-5"),
+            "max_flow_m3_s must exceed min_flow_m3_s",
+        ),
+        (
+            "speeds out of order",
+            text.replace("max_speed_rad_s = 188.496", "max_speed_rad_s = 50.0"),
+            "max_speed_rad_s must exceed min_speed_rad_s",
+        ),
+        (
+            "map range upside down",
+            text.replace("min_pressure_pa = 2.0e6", "min_pressure_pa = 2.0e7"),
+            "min_pressure_pa < max_pressure_pa",
+        ),
+        (
+            "maps above the system pressure",
+            text.replace("max_pressure_pa = 1.0e7", "max_pressure_pa = 3.0e7"),
+            "lies above requirements.max_pressure_pa",
+        ),
+        (
+            "estimate above 1",
+            text.replace(
+                "volumetric_efficiency_estimate = 0.7",
+                "volumetric_efficiency_estimate = 1.5",
+            ),
+            "volumetric_efficiency_estimate must lie in (0, 1]",
+        ),
+        (
+            "no candidate",
+            text[..first_candidate].to_string(),
+            "candidate",
+        ),
+        (
+            "six units",
+            text.replacen("units = 2", "units = 6", 1),
+            "units must be 1 to 5",
+        ),
+        (
+            "sizes to a designed pattern",
+            text.replacen(
+                "pattern = \"equal\"",
+                "pattern = \"equal\"\ndisplacements_m3_rev = [1e-6, 2e-6]",
+                1,
+            ),
+            "displacements_m3_rev is read only with pattern \"given\"",
+        ),
+    ] {
+        let path = dir.join("checks.toml");
+        std::fs::write(&path, &bad).unwrap();
+        let err = match DesignFile::load(&path) {
+            Ok(_) => panic!("{what}: accepted"),
+            Err(e) => e.to_string(),
+        };
+        assert!(
+            err.contains(expected) && err.contains("checks.toml"),
+            "{what}: {err}"
+        );
+    }
+}

@@ -1,0 +1,273 @@
+//! The `vsdeha` command as a user meets it: a user's mistake (a bad argument, file or FMU)
+//! ends with exit code 2 and one line naming what was wrong, never a panic or a backtrace; the
+//! design tool writes what the README says it writes.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn resources() -> PathBuf {
+    repo().join("resources")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("vsdeha-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn vsdeha(args: &[&str]) -> Output {
+    // from the repository's root, as the README's commands run
+    Command::new(env!("CARGO_BIN_EXE_vsdeha"))
+        .current_dir(repo())
+        .args(args)
+        .env_remove("RUST_BACKTRACE")
+        .output()
+        .expect("vsdeha runs")
+}
+
+/// Exit code 2 and a message on standard error containing every one of `expected`, with no
+/// panic and no backtrace.
+fn refused(args: &[&str], expected: &[&str]) -> String {
+    let out = vsdeha(args);
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    for e in expected {
+        assert!(err.contains(e), "{args:?}: '{e}' not in: {err}");
+    }
+    for never in ["panicked", "backtrace", "RUST_BACKTRACE"] {
+        assert!(!err.contains(never), "{args:?}: {err}");
+    }
+    err
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn no_subcommand_or_an_unknown_flag_prints_the_usage() {
+    refused(&[], &["Usage"]);
+    refused(&["bench", "--bogus"], &["--bogus", "Usage"]);
+    refused(&["frobnicate"], &["frobnicate"]);
+}
+
+#[test]
+fn bench_refuses_a_missing_file_an_unknown_key_and_an_unknown_case() {
+    let d = scratch("bench");
+    let missing = d.join("missing.toml");
+    refused(
+        &["bench", "--scenario", path(&missing), "--out", path(&d)],
+        &["vsdeha: ", "missing.toml"],
+    );
+    let text = std::fs::read_to_string(resources().join("scenarios/bench-fig7-1.toml")).unwrap();
+    let bad = text.replace(
+        "duration_s = 110.0\n",
+        "duration_s = 110.0\nduration_min = 2.0\n",
+    );
+    let line = bad
+        .lines()
+        .position(|l| l.starts_with("duration_min"))
+        .unwrap()
+        + 1;
+    let file = d.join("unknown-key.toml");
+    std::fs::write(&file, &bad).unwrap();
+    refused(
+        &["bench", "--scenario", path(&file), "--out", path(&d)],
+        &["duration_min", &format!("line {line}")],
+    );
+    let negative = text.replace("duration_s = 110.0\n", "duration_s = -1.0\n");
+    std::fs::write(&file, negative).unwrap();
+    refused(
+        &["bench", "--scenario", path(&file), "--out", path(&d)],
+        &["duration_s", "positive"],
+    );
+    refused(
+        &[
+            "bench",
+            "--scenario",
+            path(&resources().join("scenarios/bench-fig7-1.toml")),
+            "--case",
+            "no-such-case",
+            "--out",
+            path(&d),
+        ],
+        &["no case named 'no-such-case'"],
+    );
+}
+
+#[test]
+fn an_unknown_fmu_is_named_with_the_ones_there_are() {
+    refused(
+        &["model-description", "--model", "nope"],
+        &["no FMU named 'nope'", "vsdeha"],
+    );
+    refused(&["fuzz", "--fmu", "nope"], &["no FMU named 'nope'"]);
+    let d = scratch("package");
+    refused(
+        &[
+            "package",
+            "--library",
+            path(&d.join("libnothing.so")),
+            "--out",
+            path(&d),
+        ],
+        &["libnothing.so"],
+    );
+}
+
+#[test]
+fn roll_turn_refuses_bad_steps_actuators_and_sweep_ranges_before_flying() {
+    let d = scratch("roll-turn");
+    refused(
+        &["roll-turn", "--step-ms", "0", "--out", path(&d)],
+        &["--step-ms 0", "(0, 10] ms"],
+    );
+    refused(
+        &["roll-turn", "--actuator", "nope", "--out", path(&d)],
+        &["actuator 'nope'", "neither an FMU this project packages"],
+    );
+    // a file that is not an FMU
+    let readme = repo().join("README.md");
+    refused(
+        &["roll-turn", "--actuator", path(&readme), "--out", path(&d)],
+        &["README.md"],
+    );
+    // the sweep's ranges are checked before anything is flown: nothing is written
+    refused(
+        &[
+            "roll-turn",
+            "--actuator",
+            "nope",
+            "--sweep",
+            "--sweep-leakage-lpm",
+            "7",
+            "--out",
+            path(&d),
+        ],
+        &["--sweep-leakage-lpm 7", "[0, 6] L/min"],
+    );
+    refused(
+        &[
+            "roll-turn",
+            "--sweep",
+            "--sweep-supply-mpa",
+            "2",
+            "--out",
+            path(&d),
+        ],
+        &["--sweep-supply-mpa 2", "(2, 50] MPa"],
+    );
+    assert!(!d.join("summary.json").exists());
+}
+
+#[test]
+fn aircraft_refuses_a_mach_or_alpha_outside_the_tables() {
+    refused(&["aircraft", "--mach", "2"], &["--mach 2", "Mach"]);
+    refused(&["aircraft", "--alpha", "45"], &["--alpha 45", "α"]);
+}
+
+/// A resources folder whose sizing duty has a negative margin: `vsdeha sizing` names the file
+/// and the field.
+#[test]
+fn sizing_names_a_bad_duty_field() {
+    let d = scratch("sizing");
+    std::fs::create_dir_all(d.join("sizing")).unwrap();
+    let duty = std::fs::read_to_string(resources().join("sizing/elevon.toml")).unwrap();
+    std::fs::write(
+        d.join("sizing/elevon.toml"),
+        duty.replace("margin = 1.5", "margin = -1.5"),
+    )
+    .unwrap();
+    refused(
+        &["--resources", path(&d), "sizing"],
+        &["elevon.toml", "margin"],
+    );
+}
+
+/// The sweep's grid: every supply (outer) with every leakage (inner), named by both, the piston
+/// resized per supply by §5.2: A = F_d / (⅔·(p_s − p_r)), F_d 35 080.5 N, p_r 1 MPa — 2.6310e-3
+/// m² at 21 MPa, 1.5477e-3 m² at 35 MPa.
+#[test]
+fn the_sweep_grid_resizes_the_piston_per_supply() {
+    let duty = vsdeha::sizing::ElevonDuty::load(&resources().join("sizing/elevon.toml")).unwrap();
+    let g = vsdeha_harness::sweep::grid(&duty, &[21.0, 35.0], &[0.1, 0.5]);
+    let names: Vec<&str> = g.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "sha_21MPa_0.1Lpm",
+            "sha_21MPa_0.5Lpm",
+            "sha_35MPa_0.1Lpm",
+            "sha_35MPa_0.5Lpm"
+        ]
+    );
+    for (v, by_hand) in g.iter().zip([2.6310e-3, 2.6310e-3, 1.5477e-3, 1.5477e-3]) {
+        assert!(
+            (v.piston_area_m2 / by_hand - 1.0).abs() < 1e-4,
+            "{}: {}",
+            v.name,
+            v.piston_area_m2
+        );
+    }
+}
+
+/// `vsdeha design-dhp` on Appendix B writes the ranking (one row a candidate, by average
+/// efficiency, rank 1 first), the summary with the same candidates, and each candidate's maps
+/// and heat-maps (PNG and SVG).
+#[test]
+fn design_dhp_writes_its_ranking_summary_maps_and_heat_maps() {
+    let d = scratch("design");
+    let out = vsdeha(&[
+        "design-dhp",
+        "--requirements",
+        path(&resources().join("design/appendix-b.toml")),
+        "--database",
+        path(&resources().join("pumps/database/azpw-like")),
+        "--out",
+        path(&d),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut ranking = csv::Reader::from_path(d.join("ranking.csv")).unwrap();
+    let header = ranking.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (rank, eff) = (col("rank"), col("average_efficiency"));
+    let rows: Vec<csv::StringRecord> = ranking.records().map(|r| r.unwrap()).collect();
+    assert_eq!(rows.len(), 7, "Appendix B's seven candidates");
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r[rank], (k + 1).to_string());
+    }
+    let effs: Vec<f64> = rows.iter().map(|r| r[eff].parse().unwrap()).collect();
+    assert!(effs.windows(2).all(|w| w[0] >= w[1]), "{effs:?}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["candidates"].as_array().unwrap().len(), 7);
+    let dirs: Vec<PathBuf> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir())
+        .collect();
+    assert_eq!(dirs.len(), 7, "{dirs:?}");
+    for dir in &dirs {
+        for file in [
+            "maps/spec.json",
+            "maps/selection.csv",
+            "maps/speed_rpm.csv",
+            "maps/efficiency.csv",
+            "selection.png",
+            "selection.svg",
+            "efficiency.png",
+            "efficiency.svg",
+        ] {
+            assert!(dir.join(file).is_file(), "{}: {file}", dir.display());
+        }
+    }
+}
