@@ -591,22 +591,47 @@ fn one_10_ms_step_equals_ten_1_ms_steps(id: &str) -> Result<(), String> {
     })
 }
 
+/// Sets `state` (saved at 0.65 s) and runs on: the 300 steps must be `first`, bit for bit.
+fn continues_from(
+    i: &mut InstanceCS,
+    state: &fmi::fmi2::instance::FmuState,
+    first: &[Outputs],
+    vrs: &(Vec<u32>, Vec<u32>, Vec<u32>),
+    what: &str,
+) -> Result<(), String> {
+    i.set_fmu_state(state)
+        .ok()
+        .map_err(|e| format!("{what}: {e:?}"))?;
+    same_rows(first, &run(i, vrs, 0.65, 300, H)?, what)
+}
+
+/// Runs the duty cycle to 0.65 s, saves the state there and runs 300 steps on: the instance,
+/// the state, and what followed it.
+fn saved_mid_motion(
+    imp: &Fmi2Import,
+    name: &str,
+    vrs: &(Vec<u32>, Vec<u32>, Vec<u32>),
+) -> Result<(InstanceCS, fmi::fmi2::instance::FmuState, Vec<Outputs>), String> {
+    let mut i = started(imp, name)?;
+    run(&mut i, vrs, 0.0, 650, H)?;
+    let state = i.get_fmu_state().map_err(|e| format!("{e:?}"))?;
+    let first = run(&mut i, vrs, 0.65, 300, H)?;
+    Ok((i, state, first))
+}
+
 /// fmi2GetFMUstate in mid-motion, then fmi2SetFMUstate: the run continues bit for bit as it did
 /// the first time, in the same instance and, serialised and deserialised, in another.
 fn restored_state_continues_bit_identically(id: &str) -> Result<(), String> {
     let imp = import(id);
     let vrs = outputs_of(id);
-    let mut i = started(&imp, &format!("{id}-save"))?;
-    run(&mut i, &vrs, 0.0, 650, H)?;
-    let state = i.get_fmu_state().map_err(|e| format!("{e:?}"))?;
-    let first = run(&mut i, &vrs, 0.65, 300, H)?;
-    i.set_fmu_state(&state).ok().map_err(|e| format!("{e:?}"))?;
-    same_rows(
+    let (mut i, state, first) = saved_mid_motion(&imp, &format!("{id}-save"), &vrs)?;
+    continues_from(
+        &mut i,
+        &state,
         &first,
-        &run(&mut i, &vrs, 0.65, 300, H)?,
+        &vrs,
         "restored in the same instance",
     )?;
-
     let bytes = i
         .serialize_fmu_state(&state)
         .map_err(|e| format!("{e:?}"))?;
@@ -614,13 +639,11 @@ fn restored_state_continues_bit_identically(id: &str) -> Result<(), String> {
     let restored = other
         .deserialize_fmu_state(&bytes)
         .map_err(|e| format!("{e:?}"))?;
-    other
-        .set_fmu_state(&restored)
-        .ok()
-        .map_err(|e| format!("{e:?}"))?;
-    same_rows(
+    continues_from(
+        &mut other,
+        &restored,
         &first,
-        &run(&mut other, &vrs, 0.65, 300, H)?,
+        &vrs,
         "deserialised into another instance",
     )
 }
@@ -630,33 +653,20 @@ fn restored_state_continues_bit_identically(id: &str) -> Result<(), String> {
 fn restore_after_a_refused_call_and_after_reset(id: &str) -> Result<(), String> {
     let imp = import(id);
     let vrs = outputs_of(id);
-    let mut i = started(&imp, &format!("{id}-refused-restore"))?;
-    run(&mut i, &vrs, 0.0, 650, H)?;
-    let state = i.get_fmu_state().map_err(|e| format!("{e:?}"))?;
-    let first = run(&mut i, &vrs, 0.65, 300, H)?;
-
+    let (mut i, state, first) = saved_mid_motion(&imp, &format!("{id}-refused-restore"), &vrs)?;
     i.set_fmu_state(&state).ok().map_err(|e| format!("{e:?}"))?;
     ensure(i.do_step(0.5, H, true).is_err(), || {
         "a step with a gap was accepted".into()
     })?;
-    i.set_fmu_state(&state)
-        .ok()
-        .map_err(|e| format!("after a refused call: {e:?}"))?;
-    same_rows(
+    continues_from(
+        &mut i,
+        &state,
         &first,
-        &run(&mut i, &vrs, 0.65, 300, H)?,
+        &vrs,
         "restored after a refused call",
     )?;
-
     Common::reset(&mut i).map_err(|e| format!("{e:?}"))?;
-    i.set_fmu_state(&state)
-        .ok()
-        .map_err(|e| format!("after reset: {e:?}"))?;
-    same_rows(
-        &first,
-        &run(&mut i, &vrs, 0.65, 300, H)?,
-        "restored after reset",
-    )
+    continues_from(&mut i, &state, &first, &vrs, "restored after reset")
 }
 
 /// Two instances in one process: one driven through the duty cycle, one left at rest; the one
