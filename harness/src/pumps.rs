@@ -39,6 +39,13 @@ pub const MAP_SETS: [MapSet; 2] = [
 ];
 
 pub fn run(resources: &Path, a: PumpsArgs) -> Result<(), String> {
+    if !(a.min_rpm.is_finite() && a.max_rpm.is_finite() && 0.0 < a.min_rpm && a.min_rpm < a.max_rpm)
+    {
+        return Err(format!(
+            "--min-rpm {} / --max-rpm {}: the maps need 0 < min < max",
+            a.min_rpm, a.max_rpm
+        ));
+    }
     let tables = BenchTables::load(resources).map_err(|e| e.to_string())?;
     let (units, report) = reconstruct_bench(&tables);
     println!(

@@ -23,7 +23,7 @@ pub struct TimingArgs {
 
 fn best<T>(n: usize, mut f: impl FnMut() -> Result<T, String>) -> Result<f64, String> {
     let mut best = f64::INFINITY;
-    for _ in 0..n.max(1) {
+    for _ in 0..n {
         let t = Instant::now();
         f()?;
         best = best.min(t.elapsed().as_secs_f64());
@@ -38,7 +38,10 @@ fn inputs(t: f64) -> [f64; 2] {
 }
 
 pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
-    // 1. the bench cycle with the coupled dq motor (issue: ≥ 200× real time)
+    if a.repeat == 0 {
+        return Err("--repeat 0: each figure needs at least one run".into());
+    }
+    // 1. the bench cycle with the coupled dq motor
     let mut scenario = Scenario::load(&resources.join("scenarios/bench-fig7-1.toml"))
         .map_err(|e| e.to_string())?;
     let mut case = scenario.cases[0].clone();

@@ -165,6 +165,41 @@ fn roll_turn_refuses_bad_steps_actuators_and_sweep_ranges_before_flying() {
     assert!(!d.join("summary.json").exists());
 }
 
+/// Ranges the tools cannot use are refused before any work: the pump maps' speed range, the
+/// timing's repetitions, a design requirements file that is not there.
+#[test]
+fn pumps_timing_and_design_refuse_what_they_cannot_use() {
+    refused(
+        &[
+            "pumps",
+            "--dry-run",
+            "--min-rpm",
+            "1700",
+            "--max-rpm",
+            "1610",
+        ],
+        &["--min-rpm 1700", "0 < min < max"],
+    );
+    refused(
+        &["pumps", "--dry-run", "--min-rpm", "NaN"],
+        &["--min-rpm NaN"],
+    );
+    refused(&["timing", "--repeat", "0"], &["--repeat 0"]);
+    let d = scratch("design-missing");
+    refused(
+        &[
+            "design-dhp",
+            "--requirements",
+            path(&d.join("none.toml")),
+            "--database",
+            path(&resources().join("pumps/database/azpw-like")),
+            "--out",
+            path(&d),
+        ],
+        &["none.toml"],
+    );
+}
+
 #[test]
 fn aircraft_refuses_a_mach_or_alpha_outside_the_tables() {
     refused(&["aircraft", "--mach", "2"], &["--mach 2", "Mach"]);
