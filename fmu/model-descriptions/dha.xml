@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="dha" guid="{d41a7c0e-2b95-4f63-8e1c-94a6b3f05d27}" description="Digital hydraulic actuator (Belan 2018): three constant-pressure lines, the four-chamber cylinder of Table 6.9, twelve on/off seat valves giving 81 discrete forces, position control by force-level selection, hydraulic hold between moves" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="dha" guid="{f5972224-38dc-b59e-d89f-f01800f19ffe}" description="Digital hydraulic actuator (Belan 2018): three constant-pressure lines, the four-chamber cylinder of Table 6.9, twelve on/off seat valves giving 81 discrete forces, position control by force-level selection, hydraulic hold between moves" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="dha" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">

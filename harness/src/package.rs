@@ -130,7 +130,7 @@ pub fn documentation_html(model: &dyn FmuModel) -> String {
 /// An instance of the model made from the repository's resources (for its model description,
 /// whose start values come from the model's configuration file there).
 pub fn model_from(kind: &ModelKind, resources: &Path) -> Result<Box<dyn FmuModel>, String> {
-    (kind.instantiate)(resources).map_err(|e| format!("{}: {e}", kind.info.model_identifier))
+    (kind.instantiate)(resources).map_err(|e| format!("{}: {e}", kind.identifier))
 }
 
 /// The actuator kind of this identifier, or an error listing them.
@@ -145,10 +145,7 @@ pub fn kind(identifier: &str) -> Result<&'static ModelKind, String> {
 
 /// Every FMU identifier the project packages.
 pub fn identifiers() -> Vec<&'static str> {
-    vsdeha::fmi::MODELS
-        .iter()
-        .map(|m| m.info.model_identifier)
-        .collect()
+    vsdeha::fmi::MODELS.iter().map(|m| m.identifier).collect()
 }
 
 /// Writes `out/<identifier>.fmu` for the model `kind` with the library `lib`; returns its path.
@@ -158,7 +155,7 @@ fn write_fmu(
     out: &Path,
     lib_bytes: &[u8],
 ) -> Result<PathBuf, String> {
-    let id = kind.info.model_identifier;
+    let id = kind.identifier;
     let model = model_from(kind, resources)?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join(format!("{id}.fmu"));

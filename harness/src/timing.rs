@@ -11,8 +11,9 @@ use std::path::Path;
 use std::time::Instant;
 use vsdeha::bench::{run_case, Scenario};
 use vsdeha::fmi::model::FmuModel;
-use vsdeha::fmi::vsdeha_model::{vr, VsdehaFmu};
+use vsdeha::fmi::surface::vr;
 use vsdeha::motor::MotorModelKind;
+use vsdeha::vsdeha::fmu::VsdehaFmu;
 
 #[derive(Args)]
 pub struct TimingArgs {

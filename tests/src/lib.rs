@@ -131,7 +131,7 @@ pub fn packaged_fmus() -> Vec<(String, PathBuf)> {
             .expect("packaging");
         vsdeha::fmi::MODELS
             .iter()
-            .map(|m| m.info.model_identifier.to_string())
+            .map(|m| m.identifier.to_string())
             .zip(paths)
             .collect()
     })

@@ -94,7 +94,7 @@ fn main() {
     log::set_max_level(log::LevelFilter::Trace);
     let mut trials = Vec::new();
     for kind in MODELS {
-        let id = kind.info.model_identifier;
+        let id = kind.identifier;
         for &(check, run) in CHECKS {
             let missed = KNOWN_MISSES.iter().any(|m| m.0 == id && m.1 == check);
             trials.push(
@@ -304,7 +304,7 @@ fn ensure(ok: bool, msg: impl FnOnce() -> String) -> Result<(), String> {
 
 /// A GUID that is not the FMU's: fmi2Instantiate returns NULL and says why in the log.
 fn wrong_guid_is_refused_and_logged(id: &str) -> Result<(), String> {
-    let guid = vsdeha::fmi::model_by_identifier(id).unwrap().info.guid;
+    let guid = vsdeha::fmi::model_by_identifier(id).unwrap().guid();
     let fmu = edited(id, "wrong-guid", |name, bytes| {
         Some(if name == "modelDescription.xml" {
             String::from_utf8(bytes)

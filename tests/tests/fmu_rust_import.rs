@@ -4,7 +4,7 @@
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use vsdeha::fmi::vsdeha_model::vr;
+use vsdeha::fmi::surface::vr;
 use vsdeha_tests::{edited_fmu, packaged_fmu};
 
 fn import() -> Fmi2Import {
@@ -27,13 +27,9 @@ fn hinge(t: f64) -> f64 {
     600.0 * (std::f64::consts::PI * t).sin()
 }
 
-const OUT: [u32; 5] = [
-    vr::DEFLECTION,
-    vr::PRESSURE_EXTEND,
-    vr::PUMP_SPEED,
-    vr::ENERGY_ELECTRICAL,
-    vr::ENERGY_CYLINDER_MECHANICAL,
-];
+/// Deflection, extend-side pressure, pump speed, electrical energy, work on the load (the
+/// VSDEHA's own value references 14, 17 and 26 from its table).
+const OUT: [u32; 5] = [vr::DEFLECTION, 14, 17, vr::ENERGY_ELECTRICAL, 26];
 
 fn run_fmu(inst: &mut InstanceCS, t0: f64, steps: usize, h: f64) -> Vec<[f64; 5]> {
     let mut rows = Vec::new();

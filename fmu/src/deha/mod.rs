@@ -9,6 +9,8 @@
 //! the pumps vent and every chamber valve closes: the trapped fluid holds the rod. Composed
 //! from the shared components, with the VSDEHA's motor models.
 
+pub mod fmu;
+
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 use crate::config::MotorConfig;
 use crate::energy::category::{MANIFOLD, PUMP_VALVE, RELIEF_OR_LEAK, UNIT_CHECK};
@@ -588,5 +590,63 @@ impl SurfaceActuator for Deha {
     }
     fn stage_residuals(&self) -> crate::energy::StageResiduals {
         self.state.energy.stage_residuals(Some(&self.state.drive))
+    }
+}
+
+impl crate::actuator::SurfaceArchitecture for Deha {
+    type Config = DehaConfig;
+    type Data = DehaData;
+    type State = DehaState;
+
+    fn load(resources: &Path, config_file: &str) -> Result<(DehaConfig, DehaData), String> {
+        let config = DehaConfig::load(&resources.join(config_file)).map_err(|e| e.to_string())?;
+        let data = DehaData::load(&config, resources).map_err(|e| e.to_string())?;
+        Ok((config, data))
+    }
+
+    fn surface(c: &DehaConfig) -> Option<SurfaceKinematics> {
+        c.surface
+    }
+
+    fn stroke_m(c: &DehaConfig) -> f64 {
+        c.cylinder.stroke_m
+    }
+
+    /// The chamber reliefs on the larger side.
+    fn max_rod_force_n(c: &DehaConfig) -> f64 {
+        let p = c.cylinder.params();
+        c.chamber_relief.opening_pressure_pa * p.area_extend_m2.max(p.area_retract_m2)
+    }
+
+    fn build(
+        c: DehaConfig,
+        data: &DehaData,
+        _: &SurfaceKinematics,
+        x0_m: f64,
+        f0_n: f64,
+    ) -> Result<Deha, String> {
+        c.validate()?;
+        Ok(Deha::new(c, data, x0_m, f0_n))
+    }
+
+    fn state(&self) -> DehaState {
+        self.state.clone()
+    }
+
+    fn set_state(&mut self, state: DehaState) -> Result<(), String> {
+        let finite = state.circuit.is_finite(FIRST_CHAMBER + CHAMBERS)
+            && state.time_s.is_finite()
+            && state.next_control_s.is_finite();
+        if !finite {
+            return Err("corrupt state: values not finite".into());
+        }
+        if state.pump_valves.len() != self.state.pump_valves.len()
+            || state.chamber_valves.len() != self.state.chamber_valves.len()
+        {
+            return Err("corrupt state: wrong valve count".into());
+        }
+        crate::motor::same_motor_model(&state.drive, &self.state.drive)?;
+        self.state = state;
+        Ok(())
     }
 }

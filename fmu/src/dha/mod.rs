@@ -7,6 +7,8 @@
 //! is Σ p_l·q_l of the lines (what producing them costs is left out, as §7.4.1 does), with a
 //! central-supply electrical equivalent ([`CentralSupply`]).
 
+pub mod fmu;
+
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 use crate::central_supply::CentralSupply;
 use crate::energy::category::{MANIFOLD, RELIEF_OR_LEAK};
@@ -406,5 +408,60 @@ impl SurfaceActuator for Dha {
     }
     fn stage_residuals(&self) -> crate::energy::StageResiduals {
         self.state.energy.stage_residuals(None)
+    }
+}
+
+impl crate::actuator::SurfaceArchitecture for Dha {
+    type Config = DhaConfig;
+    type Data = ();
+    type State = DhaState;
+
+    fn load(resources: &Path, config_file: &str) -> Result<(DhaConfig, ()), String> {
+        let config = DhaConfig::load(&resources.join(config_file)).map_err(|e| e.to_string())?;
+        Ok((config, ()))
+    }
+
+    fn surface(c: &DhaConfig) -> Option<SurfaceKinematics> {
+        c.surface
+    }
+
+    fn stroke_m(c: &DhaConfig) -> f64 {
+        c.cylinder.stroke_m
+    }
+
+    /// The chamber reliefs on the larger side.
+    fn max_rod_force_n(c: &DhaConfig) -> f64 {
+        let p = c.cylinder.params();
+        c.chamber_relief.opening_pressure_pa * p.area_extend_m2.max(p.area_retract_m2)
+    }
+
+    fn build(
+        c: DhaConfig,
+        _: &(),
+        _: &SurfaceKinematics,
+        x0_m: f64,
+        f0_n: f64,
+    ) -> Result<Dha, String> {
+        c.validate()?;
+        Ok(Dha::new(c, x0_m, f0_n))
+    }
+
+    fn state(&self) -> DhaState {
+        self.state.clone()
+    }
+
+    fn set_state(&mut self, state: DhaState) -> Result<(), String> {
+        let finite = state.circuit.is_finite(CHAMBERS)
+            && state.time_s.is_finite()
+            && state.next_control_s.is_finite();
+        if !finite {
+            return Err("corrupt state: values not finite".into());
+        }
+        if state.valves.len() != self.state.valves.len() || state.level.is_some_and(|k| k >= LEVELS)
+        {
+            return Err("corrupt state: wrong valve count or level".into());
+        }
+        self.state = state;
+        Ok(())
     }
 }

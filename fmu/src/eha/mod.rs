@@ -5,6 +5,8 @@
 //! into the motor speed command (App. A). Composed from the shared components
 //! ([`crate::hydraulics::circuit`]), the same motor models as the VSDEHA.
 
+pub mod fmu;
+
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 use crate::config::MotorConfig;
 use crate::control::position_controller::{PositionController, PositionControllerParams};
@@ -444,5 +446,64 @@ impl SurfaceActuator for Eha {
     }
     fn stage_residuals(&self) -> crate::energy::StageResiduals {
         self.state.energy.stage_residuals(Some(&self.state.drive))
+    }
+}
+
+impl crate::actuator::SurfaceArchitecture for Eha {
+    type Config = EhaConfig;
+    type Data = EhaData;
+    type State = EhaState;
+
+    fn load(resources: &Path, config_file: &str) -> Result<(EhaConfig, EhaData), String> {
+        let config = EhaConfig::load(&resources.join(config_file)).map_err(|e| e.to_string())?;
+        let data = EhaData::load(&config, resources).map_err(|e| e.to_string())?;
+        Ok((config, data))
+    }
+
+    fn surface(c: &EhaConfig) -> Option<SurfaceKinematics> {
+        c.surface
+    }
+
+    fn stroke_m(c: &EhaConfig) -> f64 {
+        c.cylinder.stroke_m
+    }
+
+    /// The cross-port relief on the larger side.
+    fn max_rod_force_n(c: &EhaConfig) -> f64 {
+        c.relief.opening_pressure_pa * c.cylinder.area_extend_m2.max(c.cylinder.area_retract_m2)
+    }
+
+    fn build(
+        c: EhaConfig,
+        data: &EhaData,
+        _: &SurfaceKinematics,
+        x0_m: f64,
+        f0_n: f64,
+    ) -> Result<Eha, String> {
+        c.validate()?;
+        Ok(Eha::new(c, data, x0_m, f0_n))
+    }
+
+    fn state(&self) -> EhaState {
+        self.state.clone()
+    }
+
+    fn set_state(&mut self, state: EhaState) -> Result<(), String> {
+        let finite = [
+            state.time_s,
+            state.position_m,
+            state.velocity_m_s,
+            state.pressure_a_pa,
+            state.pressure_b_pa,
+            state.next_control_s,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        if !finite {
+            return Err("corrupt state: values not finite".into());
+        }
+        crate::motor::same_motor_model(&state.drive, &self.state.drive)?;
+        self.state = state;
+        Ok(())
     }
 }

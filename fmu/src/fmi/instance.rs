@@ -56,7 +56,7 @@ impl Instance {
         logger: Box<dyn Logger>,
         logging_on: bool,
     ) -> Result<Self, (Box<dyn Logger>, String)> {
-        let info = kind.info;
+        let info = (kind.info)();
         match (kind.instantiate)(resources) {
             Ok(model) => Ok(Instance {
                 name,

@@ -2,8 +2,12 @@
 //!
 //! - [`model`]: what a model provides to become an FMU (its variable table, get/set, step,
 //!   state), as an object.
+//! - [`table`]: a model's own variables declared once, each row with where its value lives.
 //! - [`surface`]: the surface-actuator interface all actuator FMUs share, over an
-//!   architecture's [`surface::ActuatorModel`]: [`vsdeha_model`], [`eha_model`], [`sha_model`], [`dha_model`], [`deha_model`], [`ideal_model`].
+//!   architecture's table ([`surface::ActuatorModel`]) and physics
+//!   ([`crate::actuator::SurfaceArchitecture`]); each architecture's table is its folder's
+//!   `fmu.rs`.
+//! - [`pump_driven`]: rows the pump-driven architectures share.
 //! - [`instance`]: the instance state machine of the standard, checking every call (as the
 //!   Reference FMUs' `fmi2Functions.c` does), safe Rust.
 //! - [`model_description`]: writes `modelDescription.xml` from the variable table.
@@ -13,61 +17,32 @@
 //! - [`MODELS`]: the actuator kinds exported — the one place a new architecture is added.
 
 pub mod abi;
-pub mod deha_model;
-pub mod dha_model;
-pub mod eha_model;
-pub mod ideal_model;
 pub mod instance;
 pub mod model;
 pub mod model_description;
 pub mod pump_driven;
 pub mod resource_uri;
-pub mod sha_model;
 pub mod surface;
-pub mod vsdeha_model;
+pub mod table;
 
 use model::ModelKind;
 
-/// Every FMU the library exports, by model identifier (the FMU file is `<identifier>.fmu`).
+/// Every FMU the library exports (the FMU file is `<identifier>.fmu`): one line an architecture.
 pub const MODELS: &[ModelKind] = &[
-    ModelKind {
-        info: &ideal_model::INFO,
-        instantiate: ideal_model::IdealFmu::boxed,
-        resources: ideal_model::RESOURCES,
-    },
-    ModelKind {
-        info: &vsdeha_model::INFO,
-        instantiate: vsdeha_model::VsdehaFmu::boxed,
-        resources: vsdeha_model::RESOURCES,
-    },
-    ModelKind {
-        info: &eha_model::INFO,
-        instantiate: eha_model::EhaFmu::boxed,
-        resources: eha_model::RESOURCES,
-    },
-    ModelKind {
-        info: &sha_model::INFO,
-        instantiate: sha_model::ShaFmu::boxed,
-        resources: sha_model::RESOURCES,
-    },
-    ModelKind {
-        info: &dha_model::INFO,
-        instantiate: dha_model::DhaFmu::boxed,
-        resources: dha_model::RESOURCES,
-    },
-    ModelKind {
-        info: &deha_model::INFO,
-        instantiate: deha_model::DehaFmu::boxed,
-        resources: deha_model::RESOURCES,
-    },
+    ModelKind::of::<crate::ideal::fmu::IdealModel>(),
+    ModelKind::of::<crate::vsdeha::fmu::VsdehaModel>(),
+    ModelKind::of::<crate::eha::fmu::EhaModel>(),
+    ModelKind::of::<crate::sha::fmu::ShaModel>(),
+    ModelKind::of::<crate::dha::fmu::DhaModel>(),
+    ModelKind::of::<crate::deha::fmu::DehaModel>(),
 ];
 
 /// The model whose GUID this is.
 pub fn model_by_guid(guid: &str) -> Option<&'static ModelKind> {
-    MODELS.iter().find(|m| m.info.guid == guid)
+    MODELS.iter().find(|m| m.guid() == guid)
 }
 
 /// The model of this identifier (`vsdeha`, `ideal`, …).
 pub fn model_by_identifier(id: &str) -> Option<&'static ModelKind> {
-    MODELS.iter().find(|m| m.info.model_identifier == id)
+    MODELS.iter().find(|m| m.identifier == id)
 }

@@ -232,8 +232,26 @@ pub trait FmuModel: Send {
 /// resources folder, and which resource files its package carries.
 #[derive(Clone, Copy)]
 pub struct ModelKind {
-    pub info: &'static ModelInfo,
+    pub identifier: &'static str,
+    /// the model description's facts, the GUID computed from the variable table
+    pub info: fn() -> &'static ModelInfo,
     pub instantiate: fn(&std::path::Path) -> Result<Box<dyn FmuModel>, String>,
     /// files under `resources/` that the FMU reads (packaged into its `resources/`)
     pub resources: &'static [&'static str],
+}
+
+impl ModelKind {
+    /// The FMU of an architecture's variable table.
+    pub const fn of<M: super::surface::ActuatorModel>() -> Self {
+        ModelKind {
+            identifier: M::IDENTIFIER,
+            info: super::surface::info_of::<M>,
+            instantiate: super::surface::SurfaceFmu::<M>::boxed,
+            resources: M::RESOURCES,
+        }
+    }
+
+    pub fn guid(&self) -> &'static str {
+        (self.info)().guid
+    }
 }

@@ -13,8 +13,9 @@
 //! parameters), 400–499 (Integer parameters).
 
 use super::model::{Causality::*, FmuModel, ModelInfo, SetOutcome, UnitDef, VarType, Variable};
-use crate::actuator::{RodInput, SurfaceActuator, SurfaceKinematics};
-use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use super::table::{Access, Row};
+use crate::actuator::{RodInput, SurfaceActuator, SurfaceArchitecture, SurfaceKinematics};
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 pub mod vr {
@@ -153,6 +154,7 @@ pub struct Parameters {
 
 impl Parameters {
     fn from_starts(vars: &[Variable]) -> Self {
+        // every parameter, common and own, in the order of the variables
         Parameters {
             values: vars
                 .iter()
@@ -195,37 +197,49 @@ impl Parameters {
     }
 }
 
-/// What an architecture adds to the common interface. Its data is loaded once per instance
-/// from the FMU's resources; its parameters' start values come from its configuration file.
-pub trait ActuatorModel: Send + Sized + 'static {
-    type Actuator: SurfaceActuator + Clone;
-    /// what of the actuator changes in time (its saved state)
-    type State: Serialize + DeserializeOwned;
+/// What an architecture adds to the common interface to become an FMU: its identity, the
+/// resource files it reads and its own variables. Everything else (loading, building, the
+/// saved state) is the architecture's physics ([`SurfaceArchitecture`]).
+pub trait ActuatorModel: Sized + Send + 'static {
+    /// the model identifier: the FMU is `<IDENTIFIER>.fmu`
+    const IDENTIFIER: &'static str;
+    /// the model description's description
+    const DESCRIPTION: &'static str;
+    /// files under `resources/` the FMU reads (packaged into it), its configuration first
+    const RESOURCES: &'static [&'static str];
+    type Architecture: SurfaceArchitecture;
 
-    fn info() -> &'static ModelInfo;
-    fn load(resources: &Path) -> Result<Self, String>;
-    /// The configuration's lever arm, neutral position and limits (common parameters' starts).
-    fn kinematics(&self) -> SurfaceKinematics;
     /// The model's own variables (value references as in the module documentation).
-    fn own_variables(&self) -> Vec<Variable>;
-    /// Rod stroke, m (the surface limits must fit in it).
-    fn stroke_m(&self) -> f64;
-    /// The largest rod force the actuator can ever resist, N (its relief setting times area).
-    fn max_rod_force_n(&self) -> f64;
-    /// An actuator at rest at rod position `x0_m`, in equilibrium with the rod force `f0_n`.
-    fn build(&self, p: &Parameters, x0_m: f64, f0_n: f64) -> Result<Self::Actuator, String>;
-    /// The model's own outputs (None: not an output of this model).
-    fn real_output(a: &Self::Actuator, vr: u32) -> Option<f64>;
-    fn integer_output(_a: &Self::Actuator, _vr: u32) -> Option<i32> {
-        None
+    fn table() -> Vec<Row<ConfigOf<Self>, Self::Architecture>>;
+}
+
+/// The configuration type of a model's architecture.
+pub type ConfigOf<M> = <<M as ActuatorModel>::Architecture as SurfaceArchitecture>::Config;
+type DataOf<M> = <<M as ActuatorModel>::Architecture as SurfaceArchitecture>::Data;
+type StateOf<M> = <<M as ActuatorModel>::Architecture as SurfaceArchitecture>::State;
+
+/// The model description facts of model `M`, its GUID computed from its variable table, made
+/// once per process.
+pub fn info_of<M: ActuatorModel>() -> &'static ModelInfo {
+    use std::sync::Mutex;
+    static MADE: Mutex<Vec<&'static ModelInfo>> = Mutex::new(Vec::new());
+    let mut made = MADE.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(i) = made.iter().find(|i| i.model_identifier == M::IDENTIFIER) {
+        return i;
     }
-    fn boolean_output(_a: &Self::Actuator, _vr: u32) -> Option<bool> {
-        None
-    }
-    fn save(a: &Self::Actuator) -> Self::State;
-    /// Puts a saved state into an actuator built from the same parameters; refuses one that
-    /// does not fit it.
-    fn restore(a: &mut Self::Actuator, s: Self::State) -> Result<(), String>;
+    let k = SurfaceKinematics {
+        lever_arm_m: 0.05,
+        neutral_position_m: 0.0,
+        min_deflection_rad: 0.0,
+        max_deflection_rad: 0.0,
+    };
+    let mut vars = common_variables(&k, 1.0);
+    vars.extend(M::table().into_iter().map(|r| r.variable));
+    let guid: &'static str = Box::leak(super::table::guid(M::IDENTIFIER, &vars).into_boxed_str());
+    let info: &'static ModelInfo =
+        Box::leak(Box::new(actuator_info(M::IDENTIFIER, guid, M::DESCRIPTION)));
+    made.push(info);
+    info
 }
 
 /// Saved FMU state of a [`SurfaceFmu`].
@@ -238,8 +252,14 @@ struct Saved<S> {
 }
 
 /// Any [`ActuatorModel`] as an FMU with the common surface-actuator interface.
-pub struct SurfaceFmu<A: ActuatorModel> {
-    model: A,
+pub struct SurfaceFmu<M: ActuatorModel> {
+    /// the configuration file's
+    config: ConfigOf<M>,
+    /// the configuration the parameters in force describe
+    effective: ConfigOf<M>,
+    data: DataOf<M>,
+    kinematics: SurfaceKinematics,
+    rows: Vec<Row<ConfigOf<M>, M::Architecture>>,
     variables: Vec<Variable>,
     /// the Real outputs, checked finite after every step
     real_outputs: Vec<(u32, &'static str)>,
@@ -247,24 +267,39 @@ pub struct SurfaceFmu<A: ActuatorModel> {
     pub parameters: Parameters,
     deflection_command_rad: f64,
     hinge_moment_nm: f64,
-    actuator: Option<A::Actuator>,
+    actuator: Option<M::Architecture>,
     initialized: bool,
 }
 
-impl<A: ActuatorModel> SurfaceFmu<A> {
+impl<M: ActuatorModel> SurfaceFmu<M> {
     pub fn load(resources: &Path) -> Result<Self, String> {
-        let model = A::load(resources)?;
-        let hinge_limit = model.max_rod_force_n() * LEVER_ARM_MAX_M;
-        let mut variables = common_variables(&model.kinematics(), hinge_limit);
-        variables.extend(model.own_variables());
+        let config_file = M::RESOURCES[0];
+        let (config, data) = M::Architecture::load(resources, config_file)?;
+        let kinematics = M::Architecture::surface(&config).ok_or_else(|| {
+            format!(
+                "{}: no [surface] table",
+                resources.join(config_file).display()
+            )
+        })?;
+        let hinge_limit = M::Architecture::max_rod_force_n(&config) * LEVER_ARM_MAX_M;
+        let mut variables = common_variables(&kinematics, hinge_limit);
+        let rows = M::table();
+        variables.extend(rows.iter().map(|r| match r.parameter_value(&config) {
+            Some(start) => r.variable.start(start),
+            None => r.variable,
+        }));
         let defaults = Parameters::from_starts(&variables);
         let real_outputs = variables
             .iter()
             .filter(|v| v.causality == Output && v.var_type == VarType::Real)
             .map(|v| (v.value_reference, v.name))
             .collect();
-        Ok(SurfaceFmu {
-            model,
+        let mut fmu = SurfaceFmu {
+            effective: config.clone(),
+            config,
+            data,
+            kinematics,
+            rows,
             variables,
             real_outputs,
             parameters: defaults.clone(),
@@ -273,7 +308,9 @@ impl<A: ActuatorModel> SurfaceFmu<A> {
             hinge_moment_nm: 0.0,
             actuator: None,
             initialized: false,
-        })
+        };
+        fmu.apply_parameters();
+        Ok(fmu)
     }
 
     /// As a boxed FMU model (the registry's constructor).
@@ -281,11 +318,28 @@ impl<A: ActuatorModel> SurfaceFmu<A> {
         Ok(Box::new(Self::load(resources)?))
     }
 
-    pub fn model(&self) -> &A {
-        &self.model
+    /// The configuration's lever arm, neutral position and limits.
+    pub fn file_kinematics(&self) -> SurfaceKinematics {
+        self.kinematics
     }
 
-    fn build(&self) -> Result<A::Actuator, String> {
+    /// The configuration the parameters in force describe.
+    pub fn effective_config(&self) -> &ConfigOf<M> {
+        &self.effective
+    }
+
+    /// Writes every parameter of the table into a copy of the file's configuration.
+    fn apply_parameters(&mut self) {
+        let mut c = self.config.clone();
+        for row in &self.rows {
+            if row.variable.causality == Parameter {
+                row.apply(&mut c, self.parameters.get(row.variable.value_reference));
+            }
+        }
+        self.effective = c;
+    }
+
+    fn build(&self) -> Result<M::Architecture, String> {
         let k = self.parameters.kinematics();
         if k.min_deflection_rad >= k.max_deflection_rad {
             return Err("deflection_min must be below deflection_max".into());
@@ -294,14 +348,16 @@ impl<A: ActuatorModel> SurfaceFmu<A> {
             k.neutral_position_m + k.lever_arm_m * k.min_deflection_rad,
             k.neutral_position_m + k.lever_arm_m * k.max_deflection_rad,
         );
-        let stroke = self.model.stroke_m();
+        let stroke = M::Architecture::stroke_m(&self.effective);
         if hi > stroke + 1e-12 || lo < -1e-12 {
             return Err(format!(
                 "the surface limits need rod travel {lo:.4}…{hi:.4} m, outside the {stroke} m stroke"
             ));
         }
-        self.model.build(
-            &self.parameters,
+        M::Architecture::build(
+            self.effective.clone(),
+            &self.data,
+            &k,
             k.rod_reference(0.0),
             k.rod_force(self.hinge_moment_nm),
         )
@@ -309,7 +365,7 @@ impl<A: ActuatorModel> SurfaceFmu<A> {
 
     /// The actuator, built from the present parameters while not yet initialised (outputs
     /// during initialisation mode come from it).
-    fn actuator(&mut self) -> Option<&A::Actuator> {
+    fn actuator(&mut self) -> Option<&M::Architecture> {
         if self.actuator.is_none() || !self.initialized {
             self.actuator = self.build().ok();
         }
@@ -331,8 +387,18 @@ impl<A: ActuatorModel> SurfaceFmu<A> {
             .find(|v| v.value_reference == vr && v.var_type == t)
     }
 
+    /// The own output row of reference `vr` and type `t`.
+    fn output_row(&self, vr: u32, t: VarType) -> Option<&Row<ConfigOf<M>, M::Architecture>> {
+        self.rows.iter().find(|r| {
+            r.variable.value_reference == vr
+                && r.variable.var_type == t
+                && r.variable.causality == Output
+        })
+    }
+
     /// Checks the declared range; the command is then clamped to the surface limits and the
-    /// hinge moment to what the present lever arm lets the actuator resist is refused beyond.
+    /// hinge moment refused beyond what the actuator, as the parameters in force make it, can
+    /// resist at the present lever arm.
     fn set_value(&mut self, vr: u32, t: VarType, v: f64) -> SetOutcome {
         let var = *self
             .variable(vr, t)
@@ -358,7 +424,7 @@ impl<A: ActuatorModel> SurfaceFmu<A> {
                 }
             }
             vr::HINGE_MOMENT => {
-                let limit = self.model.max_rod_force_n() * self.parameters.get(vr::LEVER_ARM);
+                let limit = self.hinge_moment_limit_nm();
                 if v.abs() > limit {
                     return Err(format!(
                         "hinge_moment {v} N·m is beyond what the actuator can resist at this lever arm ({limit:.1} N·m)"
@@ -368,16 +434,22 @@ impl<A: ActuatorModel> SurfaceFmu<A> {
             }
             _ if var.causality == Parameter => {
                 self.parameters.set(vr, v);
+                self.apply_parameters();
             }
             _ => return Err(format!("'{}' cannot be set", var.name)),
         }
         Ok(None)
     }
+
+    /// The largest hinge moment the actuator resists with the parameters in force, N·m.
+    pub fn hinge_moment_limit_nm(&self) -> f64 {
+        M::Architecture::max_rod_force_n(&self.effective) * self.parameters.get(vr::LEVER_ARM)
+    }
 }
 
-impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
+impl<M: ActuatorModel> FmuModel for SurfaceFmu<M> {
     fn info(&self) -> &'static ModelInfo {
-        A::info()
+        info_of::<M>()
     }
 
     fn variables(&self) -> &[Variable] {
@@ -386,6 +458,7 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
 
     fn reset(&mut self) {
         self.parameters = self.defaults.clone();
+        self.apply_parameters();
         self.deflection_command_rad = 0.0;
         self.hinge_moment_nm = 0.0;
         self.actuator = None;
@@ -404,9 +477,10 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
             }
         }
         let k = self.parameters.kinematics();
-        let Some(a) = self.actuator() else {
+        if self.actuator().is_none() {
             return f64::NAN;
-        };
+        }
+        let a = self.actuator.as_ref().expect("built above");
         let e = a.energies();
         match r {
             vr::DEFLECTION => k.deflection(a.rod_position_m()),
@@ -428,7 +502,10 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
             vr::STAGE_RESIDUAL_CYLINDER_TO_LOAD => {
                 a.stage_residuals().cylinder_to_load.unwrap_or(0.0)
             }
-            _ => A::real_output(a, r).unwrap_or(f64::NAN),
+            _ => match self.output_row(r, VarType::Real).map(|row| &row.access) {
+                Some(Access::RealOutput(get)) => get(a),
+                _ => f64::NAN,
+            },
         }
     }
 
@@ -438,15 +515,25 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
                 return self.parameters.int(r);
             }
         }
-        self.actuator()
-            .and_then(|a| A::integer_output(a, r))
-            .unwrap_or(0)
+        if self.actuator().is_none() {
+            return 0;
+        }
+        let a = self.actuator.as_ref().expect("built above");
+        match self.output_row(r, VarType::Integer).map(|row| &row.access) {
+            Some(Access::IntegerOutput(get)) => get(a),
+            _ => 0,
+        }
     }
 
     fn get_boolean(&mut self, r: u32) -> bool {
-        self.actuator()
-            .and_then(|a| A::boolean_output(a, r))
-            .unwrap_or(false)
+        if self.actuator().is_none() {
+            return false;
+        }
+        let a = self.actuator.as_ref().expect("built above");
+        match self.output_row(r, VarType::Boolean).map(|row| &row.access) {
+            Some(Access::BooleanOutput(get)) => get(a),
+            _ => false,
+        }
     }
 
     fn set_real(&mut self, r: u32, v: f64) -> SetOutcome {
@@ -496,7 +583,7 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
             inputs: [self.deflection_command_rad, self.hinge_moment_nm],
             initialized: self.initialized,
             actuator: if self.initialized {
-                self.actuator.as_ref().map(A::save)
+                self.actuator.as_ref().map(|a| a.state())
             } else {
                 None
             },
@@ -506,7 +593,7 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
 
     /// All or nothing: a state that does not parse or fit leaves the instance as it was.
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let saved: Saved<A::State> =
+        let saved: Saved<StateOf<M>> =
             serde_json::from_slice(bytes).map_err(|e| format!("corrupt state: {e}"))?;
         let same_parameters = saved.parameters.values.len() == self.defaults.values.len()
             && saved
@@ -534,9 +621,10 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
             std::mem::replace(&mut self.deflection_command_rad, saved.inputs[0]),
             std::mem::replace(&mut self.hinge_moment_nm, saved.inputs[1]),
         );
+        self.apply_parameters();
         let actuator = match saved.actuator {
             Some(state) => self.build().and_then(|mut a| {
-                A::restore(&mut a, state)?;
+                a.set_state(state)?;
                 Ok(Some(a))
             }),
             None => Ok(None),
@@ -553,6 +641,7 @@ impl<A: ActuatorModel> FmuModel for SurfaceFmu<A> {
                     self.deflection_command_rad,
                     self.hinge_moment_nm,
                 ) = before;
+                self.apply_parameters();
                 Err(e)
             }
         }

@@ -133,3 +133,13 @@ pub fn dq_steady_state_input_w(params: &MotorParams, speed_rad_s: f64, load_torq
     }
     (d.energy.electrical_j - e0) / average
 }
+
+/// A saved state's drive must be of the present motor model (a dq state cannot continue as the
+/// reduced drive's, nor the other way).
+pub fn same_motor_model(saved: &Drive, present: &Drive) -> Result<(), String> {
+    if std::mem::discriminant(saved) == std::mem::discriminant(present) {
+        Ok(())
+    } else {
+        Err("the state belongs to another motor model".into())
+    }
+}

@@ -7,6 +7,8 @@
 //! draws from its lines is its hydraulic input, and a stated central pump and motor turn that
 //! into an electrical equivalent ([`crate::central_supply::CentralSupply`]).
 
+pub mod fmu;
+
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 pub use crate::central_supply::CentralSupply;
 use crate::energy::category::{MANIFOLD, RELIEF_OR_LEAK};
@@ -314,5 +316,62 @@ impl SurfaceActuator for Sha {
     }
     fn stage_residuals(&self) -> crate::energy::StageResiduals {
         self.state.energy.stage_residuals(None)
+    }
+}
+
+impl crate::actuator::SurfaceArchitecture for Sha {
+    type Config = ShaConfig;
+    type Data = ();
+    type State = ShaState;
+
+    fn load(resources: &Path, config_file: &str) -> Result<(ShaConfig, ()), String> {
+        let config = ShaConfig::load(&resources.join(config_file)).map_err(|e| e.to_string())?;
+        Ok((config, ()))
+    }
+
+    fn surface(c: &ShaConfig) -> Option<SurfaceKinematics> {
+        c.surface
+    }
+
+    fn stroke_m(c: &ShaConfig) -> f64 {
+        c.cylinder.stroke_m
+    }
+
+    /// The supply pressure on the piston: a larger hinge moment backdrives the valve.
+    fn max_rod_force_n(c: &ShaConfig) -> f64 {
+        c.supply_pressure_pa * c.cylinder.area_extend_m2
+    }
+
+    fn build(
+        c: ShaConfig,
+        _: &(),
+        _: &SurfaceKinematics,
+        x0_m: f64,
+        f0_n: f64,
+    ) -> Result<Sha, String> {
+        c.validate()?;
+        Ok(Sha::new(c, x0_m, f0_n))
+    }
+
+    fn state(&self) -> ShaState {
+        self.state.clone()
+    }
+
+    fn set_state(&mut self, state: ShaState) -> Result<(), String> {
+        // the two chamber nodes, A (0) and B (1), are the circuit's first
+        let finite = state.circuit.is_finite(B + 1)
+            && [
+                state.time_s,
+                state.spool.position,
+                state.spool.rate_per_s,
+                state.next_control_s,
+            ]
+            .iter()
+            .all(|v| v.is_finite());
+        if !finite {
+            return Err("corrupt state: values not finite".into());
+        }
+        self.state = state;
+        Ok(())
     }
 }

@@ -7,6 +7,7 @@
 //! that solve.
 
 mod circuit;
+pub mod fmu;
 use circuit::{SUPPLY_EXT, SUPPLY_RET};
 mod signals;
 
@@ -359,6 +360,109 @@ impl crate::actuator::SurfaceActuator for Vsdeha {
     }
     fn stage_residuals(&self) -> crate::energy::StageResiduals {
         self.state.energy.stage_residuals(Some(&self.state.drive))
+    }
+}
+
+/// The pump configurations a VSDEHA FMU can fly, by unit names and maps: the bench's (thesis
+/// §6.1), §7.3's 3 + 6 cm³/rev, and the one `vsdeha design-dhp` designs for the elevon
+/// (resources/design/elevon-vsdeha.toml).
+pub const PUMP_SETS: [(&[&str], &str); 3] = [
+    (&["p1_2.5", "p2_4", "p3_6"], "maps/bench"),
+    (&["u_3", "p3_6"], "maps/pair_3_6"),
+    (
+        &["azpw-like_1.2", "azpw-like_4", "azpf-like_11"],
+        "maps/elevon",
+    ),
+];
+
+/// Which of [`PUMP_SETS`] a configuration flies, if any.
+pub fn pump_set(config: &VsdehaConfig) -> Option<usize> {
+    PUMP_SETS
+        .iter()
+        .position(|(units, maps)| config.pump.units == *units && config.pump.maps_dir == *maps)
+}
+
+/// `config` with pump set `k` (its units and maps).
+pub fn set_pump_set(config: &mut VsdehaConfig, k: usize) {
+    let k = k.min(PUMP_SETS.len() - 1);
+    config.pump.units = PUMP_SETS[k].0.iter().map(|s| s.to_string()).collect();
+    config.pump.maps_dir = PUMP_SETS[k].1.to_string();
+}
+
+impl crate::actuator::SurfaceArchitecture for Vsdeha {
+    type Config = VsdehaConfig;
+    /// the data of every pump set, loaded once
+    type Data = Vec<VsdehaData>;
+    type State = VsdehaState;
+
+    fn load(
+        resources: &Path,
+        config_file: &str,
+    ) -> Result<(VsdehaConfig, Vec<VsdehaData>), String> {
+        let path = resources.join(config_file);
+        let config = VsdehaConfig::load(&path).map_err(|e| e.to_string())?;
+        if pump_set(&config).is_none() {
+            return Err(format!(
+                "{}: pump.units and pump.maps_dir must be one of the FMU's pump configurations ({PUMP_SETS:?})",
+                path.display()
+            ));
+        }
+        let data = (0..PUMP_SETS.len())
+            .map(|k| {
+                let mut c = config.clone();
+                set_pump_set(&mut c, k);
+                VsdehaData::load(&c, resources).map_err(|e| e.to_string())
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok((config, data))
+    }
+
+    fn surface(c: &VsdehaConfig) -> Option<crate::actuator::SurfaceKinematics> {
+        c.surface
+    }
+
+    fn stroke_m(c: &VsdehaConfig) -> f64 {
+        c.cylinder.stroke_m
+    }
+
+    /// The chamber reliefs on the larger side.
+    fn max_rod_force_n(c: &VsdehaConfig) -> f64 {
+        let area = c.cylinder.area_extend_m2.max(c.cylinder.area_retract_m2);
+        c.manifold.chamber_relief.opening_pressure_pa * area
+    }
+
+    fn build(
+        c: VsdehaConfig,
+        data: &Vec<VsdehaData>,
+        _: &crate::actuator::SurfaceKinematics,
+        x0_m: f64,
+        f0_n: f64,
+    ) -> Result<Vsdeha, String> {
+        c.validate()?;
+        let k = pump_set(&c).ok_or("the pump units and maps are none of the pump sets")?;
+        Ok(Vsdeha::new_loaded(c, &data[k], x0_m, f0_n))
+    }
+
+    fn state(&self) -> VsdehaState {
+        self.state.clone()
+    }
+
+    fn set_state(&mut self, state: VsdehaState) -> Result<(), String> {
+        let n = self.state.unit_pressure_pa.len();
+        if state.unit_pressure_pa.len() != n
+            || state.pump_valves.len() != n
+            || state.unit_flow_m3_s.len() != n
+            || state.manifold_valves.len() != self.state.manifold_valves.len()
+            || state.pump_delay.channels() != n
+            || state.manifold_delay.channels() != self.state.manifold_delay.channels()
+        {
+            return Err("the state belongs to another pump configuration".into());
+        }
+        if !(state.time_s.is_finite() && state.position_m.is_finite()) {
+            return Err("corrupt state: time or position not finite".into());
+        }
+        self.state = state;
+        Ok(())
     }
 }
 

@@ -3,9 +3,25 @@
 //! (the FMU layer clamps the command). Lossless: the energy it takes equals the work it does on
 //! the load, so it measures the duty, not an architecture.
 
-use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator};
+pub mod fmu;
+
+use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
+use std::path::Path;
+
+/// The ideal actuator's configuration file (`resources/ideal/admire.toml`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IdealConfig {
+    pub bandwidth_rad_s: f64,
+    pub delay_s: f64,
+    pub rate_limit_rad_s: f64,
+    pub step_s: f64,
+    pub stroke_m: f64,
+    pub force_limit_n: f64,
+    pub surface: SurfaceKinematics,
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -125,6 +141,79 @@ impl SurfaceActuator for IdealActuator {
             mechanical_output_j: w,
             balance_residual_j: 0.0,
         }
+    }
+}
+
+impl crate::actuator::SurfaceArchitecture for IdealActuator {
+    type Config = IdealConfig;
+    type Data = ();
+    type State = IdealState;
+
+    fn load(resources: &Path, config_file: &str) -> Result<(IdealConfig, ()), String> {
+        let path = resources.join(config_file);
+        let config: IdealConfig = crate::config::read_toml(&path).map_err(|e| e.to_string())?;
+        crate::config::require_positive(&[
+            ("bandwidth_rad_s", config.bandwidth_rad_s),
+            ("rate_limit_rad_s", config.rate_limit_rad_s),
+            ("step_s", config.step_s),
+            ("stroke_m", config.stroke_m),
+            ("force_limit_n", config.force_limit_n),
+        ])
+        .map_err(|m| format!("{}: {m}", path.display()))?;
+        if !(config.delay_s >= 0.0 && config.delay_s <= 1.0) {
+            return Err(format!(
+                "{}: field 'delay_s' must lie in [0, 1] s",
+                path.display()
+            ));
+        }
+        Ok((config, ()))
+    }
+
+    fn surface(c: &IdealConfig) -> Option<SurfaceKinematics> {
+        Some(c.surface)
+    }
+
+    fn stroke_m(c: &IdealConfig) -> f64 {
+        c.stroke_m
+    }
+
+    fn max_rod_force_n(c: &IdealConfig) -> f64 {
+        c.force_limit_n
+    }
+
+    /// The rate limit at the rod is the surface's through the lever arm in force.
+    fn build(
+        c: IdealConfig,
+        _: &(),
+        k: &SurfaceKinematics,
+        x0_m: f64,
+        _f0_n: f64,
+    ) -> Result<IdealActuator, String> {
+        let params = IdealParams {
+            bandwidth_rad_s: c.bandwidth_rad_s,
+            delay_s: c.delay_s,
+            rate_limit_m_s: c.rate_limit_rad_s * k.lever_arm_m,
+            step_s: c.step_s,
+        };
+        Ok(IdealActuator::new(params, x0_m))
+    }
+
+    fn state(&self) -> IdealState {
+        self.state.clone()
+    }
+
+    fn set_state(&mut self, s: IdealState) -> Result<(), String> {
+        let finite = s.time_s.is_finite()
+            && s.position_m.is_finite()
+            && s.velocity_m_s.is_finite()
+            && s.mechanical_output_j.is_finite()
+            && !s.history.is_empty()
+            && s.history.iter().all(|(t, x)| !t.is_nan() && x.is_finite());
+        if !finite {
+            return Err("corrupt state: values not finite".into());
+        }
+        self.state = s;
+        Ok(())
     }
 }
 
