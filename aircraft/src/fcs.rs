@@ -5,23 +5,10 @@
 
 use crate::data::AircraftData;
 use crate::simulation::{Aircraft, Observation};
-use crate::surfaces::{Surface, Surfaces};
+pub use crate::surfaces::allocate;
+use crate::surfaces::Surfaces;
 use crate::trim::Trim;
 use nalgebra::Vector3;
-
-/// Surface commands from the symmetric (pitch) and antisymmetric (roll) elevon deflections, the
-/// rudder and the canards: elevons on the left get sym + anti, on the right sym − anti.
-pub fn allocate(symmetric: f64, antisymmetric: f64, rudder: f64, canard: f64) -> Surfaces {
-    let mut d = Surfaces::default();
-    d.set(Surface::LeftOuterElevon, symmetric + antisymmetric);
-    d.set(Surface::LeftInnerElevon, symmetric + antisymmetric);
-    d.set(Surface::RightInnerElevon, symmetric - antisymmetric);
-    d.set(Surface::RightOuterElevon, symmetric - antisymmetric);
-    d.set(Surface::LeftCanard, canard);
-    d.set(Surface::RightCanard, canard);
-    d.set(Surface::Rudder, rudder);
-    d
-}
 
 /// The canards' share of a pitch command about trim: −ratio·Δsym, trailing edge up where the
 /// elevons go down (both pitch the nose the same way). At trim they stand at 0, as ADMIRE's.

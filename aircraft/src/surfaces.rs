@@ -64,3 +64,17 @@ impl Surfaces {
         self.0[s.index()] = v;
     }
 }
+
+/// Surface commands from the symmetric (pitch) and antisymmetric (roll) elevon deflections, the
+/// rudder and the canards: elevons on the left get sym + anti, on the right sym − anti.
+pub fn allocate(symmetric: f64, antisymmetric: f64, rudder: f64, canard: f64) -> Surfaces {
+    let mut d = Surfaces::default();
+    d.set(Surface::LeftOuterElevon, symmetric + antisymmetric);
+    d.set(Surface::LeftInnerElevon, symmetric + antisymmetric);
+    d.set(Surface::RightInnerElevon, symmetric - antisymmetric);
+    d.set(Surface::RightOuterElevon, symmetric - antisymmetric);
+    d.set(Surface::LeftCanard, canard);
+    d.set(Surface::RightCanard, canard);
+    d.set(Surface::Rudder, rudder);
+    d
+}

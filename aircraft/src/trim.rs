@@ -3,10 +3,9 @@
 
 use crate::atmosphere::isa;
 use crate::data::AircraftData;
-use crate::fcs::allocate;
 use crate::rigid_body::RigidState;
 use crate::simulation::Aircraft;
-use crate::surfaces::Surfaces;
+use crate::surfaces::{allocate, Surfaces};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 #[derive(Debug, Clone, Copy)]

@@ -104,8 +104,8 @@ pub trait SurfaceActuator: Send {
     fn energies(&self) -> ActuatorEnergies;
     /// Every conversion stage's residual as a fraction of the energy entering it (none for an
     /// actuator without stages, as ADMIRE's ideal one).
-    fn stage_residuals(&self) -> crate::energy::StageResiduals {
-        crate::energy::StageResiduals::default()
+    fn stage_residuals(&self) -> crate::energy::parts::StageResiduals {
+        crate::energy::parts::StageResiduals::default()
     }
 }
 

@@ -11,8 +11,8 @@
 pub mod actuator;
 pub mod bench;
 pub mod central_supply;
-pub mod config;
 pub mod control;
+pub mod data_file;
 pub mod deha;
 pub mod dha;
 pub mod eha;

@@ -45,8 +45,8 @@ pub struct DesignPoint {
 
 impl ElevonDuty {
     pub fn load(path: &Path) -> Result<Self, ModelError> {
-        let d: ElevonDuty = crate::config::read_toml(path)?;
-        crate::config::require_positive(&[
+        let d: ElevonDuty = crate::data_file::read_toml(path)?;
+        crate::data_file::require_positive(&[
             ("peak_hinge_moment_nm", d.peak_hinge_moment_nm),
             ("margin", d.margin),
             ("lever_arm_m", d.lever_arm_m),

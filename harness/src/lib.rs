@@ -4,6 +4,7 @@
 // over parallel arrays read better than zipped iterators here.
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 
+pub mod actuator_run;
 pub mod aircraft_report;
 pub mod bench;
 pub mod design;

@@ -4,13 +4,13 @@ use crate::design::{self, requirements::DesignFile};
 use clap::Args;
 use std::collections::BTreeMap;
 use std::path::Path;
-use vsdeha::config::UnitsFile;
 use vsdeha::motor::losses::LossTables;
 use vsdeha::pump::database::{write_unit, DatabaseUnit};
 use vsdeha::pump::fit::reconstruct_bench;
 use vsdeha::pump::gear_loss_model::WilsonLossModel;
 use vsdeha::pump::maps::{compare_with_thesis, Criterion, MapSpec};
 use vsdeha::pump::thesis_tables::BenchTables;
+use vsdeha::pump::units::UnitsFile;
 use vsdeha::pump::PumpMaps;
 use vsdeha::{BAR, LPM, RPM};
 
@@ -200,7 +200,7 @@ pub struct GearFamily {
 
 impl GearLossModelFile {
     pub fn load(resources: &Path) -> Result<Self, String> {
-        vsdeha::config::read_toml(&resources.join("pumps/gear-loss-model.toml"))
+        vsdeha::data_file::read_toml(&resources.join("pumps/gear-loss-model.toml"))
             .map_err(|e| e.to_string())
     }
 

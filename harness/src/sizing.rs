@@ -6,7 +6,6 @@
 
 use serde::Serialize;
 use std::path::Path;
-use vsdeha::config::VsdehaConfig;
 use vsdeha::deha::DehaConfig;
 use vsdeha::dha::{DhaConfig, ForceLevels};
 use vsdeha::eha::EhaConfig;
@@ -14,6 +13,7 @@ use vsdeha::hydraulics::circuit::reversible_flow;
 use vsdeha::pump::UnitCurve;
 use vsdeha::sha::ShaConfig;
 use vsdeha::sizing::{DesignPoint, ElevonDuty};
+use vsdeha::vsdeha::VsdehaConfig;
 
 /// One figure of one architecture against what the duty needs.
 #[derive(Debug, Clone, Serialize)]
@@ -91,7 +91,7 @@ fn data_range_pa(units: &[UnitCurve]) -> f64 {
 }
 
 fn units(resources: &Path, file: &str, names: &[String]) -> Result<Vec<UnitCurve>, String> {
-    vsdeha::config::load_unit_curves(resources, file, names).map_err(|e| e.to_string())
+    vsdeha::pump::units::load_unit_curves(resources, file, names).map_err(|e| e.to_string())
 }
 
 /// Every check, from the shipped configurations.

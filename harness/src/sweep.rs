@@ -5,7 +5,7 @@
 //! command is held against each SHA variant: the energy saving SHA ÷ actuator on LOE, both
 //! levels.
 
-use crate::roll_turn::{resolve, run_one, ActuatorSpec, RollTurnArgs, RunSummary};
+use crate::actuator_run::{resolve, run_one, ActuatorSpec, RunSummary};
 use aircraft::scenario::RollTurn;
 use aircraft::AircraftData;
 use indicatif::ProgressBar;
@@ -42,13 +42,13 @@ fn saving(sha: Option<f64>, other: Option<f64>) -> Option<f64> {
 /// The sweep's ranges: null leakage in [0, 6] L/min (a Moog 77x-class valve's null leakage is
 /// a fraction of a L/min), supply in (2, 50] MPa (the SHA FMU's declared range). Checked before
 /// anything is flown.
-pub fn check_ranges(a: &RollTurnArgs) -> Result<(), String> {
-    for &l in &a.sweep_leakage_lpm {
+pub fn check_ranges(supplies_mpa: &[f64], leakages_lpm: &[f64]) -> Result<(), String> {
+    for &l in leakages_lpm {
         if !(l.is_finite() && (0.0..=6.0).contains(&l)) {
             return Err(format!("--sweep-leakage-lpm {l}: must lie in [0, 6] L/min"));
         }
     }
-    for &p in &a.sweep_supply_mpa {
+    for &p in supplies_mpa {
         if !(p.is_finite() && p > 2.0 && p <= 50.0) {
             return Err(format!("--sweep-supply-mpa {p}: must lie in (2, 50] MPa"));
         }
@@ -85,16 +85,18 @@ pub fn grid(duty: &ElevonDuty, supplies_mpa: &[f64], leakages_lpm: &[f64]) -> Ve
 /// Flies every SHA variant, writes `sweep.csv` into the output directory and prints the table.
 pub fn run(
     resources: &Path,
-    a: &RollTurnArgs,
+    out: &Path,
+    supplies_mpa: &[f64],
+    leakages_lpm: &[f64],
     data: &AircraftData,
     scenario: &RollTurn,
     others: &[RunSummary],
 ) -> Result<Vec<SweepRow>, String> {
     let duty_path = resources.join("sizing/elevon.toml");
     let duty = ElevonDuty::load(&duty_path).map_err(|e| e.to_string())?;
-    check_ranges(a)?;
-    let sha = resolve("sha", resources, &a.out.join("fmu"))?;
-    let specs: Vec<_> = grid(&duty, &a.sweep_supply_mpa, &a.sweep_leakage_lpm)
+    check_ranges(supplies_mpa, leakages_lpm)?;
+    let sha = resolve("sha", resources, &out.join("fmu"))?;
+    let specs: Vec<_> = grid(&duty, supplies_mpa, leakages_lpm)
         .into_iter()
         .map(|v| {
             let spec = ActuatorSpec {
@@ -155,7 +157,7 @@ pub fn run(
         .collect();
     bar.finish_and_clear();
     let rows = results.into_iter().collect::<Result<Vec<_>, _>>()?;
-    write_csv(&a.out.join("sweep.csv"), &rows).map_err(|e| format!("sweep.csv: {e}"))?;
+    write_csv(&out.join("sweep.csv"), &rows).map_err(|e| format!("sweep.csv: {e}"))?;
     Ok(rows)
 }
 

@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 use vsdeha::bench::{run_case, CaseResult, Scenario};
-use vsdeha::config::VsdehaConfig;
 use vsdeha::motor::MotorModelKind;
+use vsdeha::vsdeha::VsdehaConfig;
 use vsdeha::vsdeha::{RodInput, Vsdeha, VsdehaData};
 
 pub fn resources() -> PathBuf {

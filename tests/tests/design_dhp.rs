@@ -252,8 +252,8 @@ fn shipped_database_is_regenerated() {
             assert_eq!(unit.curve, model.model.unit_curve(*size), "{}", unit.name);
         }
     }
-    let units: vsdeha::config::UnitsFile =
-        vsdeha::config::read_toml(&resources().join("pumps/units.toml")).unwrap();
+    let units: vsdeha::pump::units::UnitsFile =
+        vsdeha::data_file::read_toml(&resources().join("pumps/units.toml")).unwrap();
     for unit in load_dir(&resources().join("pumps/database/bench")).unwrap() {
         assert_eq!(unit.curve, units.units[&unit.name], "{}", unit.name);
     }
@@ -265,7 +265,7 @@ fn shipped_database_is_regenerated() {
 #[test]
 fn the_elevon_fmus_use_the_designed_pumps() {
     let vs = vsdeha_harness::pumps::design_elevon_vsdeha(&resources()).unwrap();
-    let cfg = vsdeha::config::VsdehaConfig::load(&resources().join("vsdeha/elevon.toml")).unwrap();
+    let cfg = vsdeha::vsdeha::VsdehaConfig::load(&resources().join("vsdeha/elevon.toml")).unwrap();
     assert_eq!(cfg.pump.units, vs.result.database_units);
     assert_eq!(cfg.pump.maps_dir, vsdeha_harness::pumps::ELEVON_MAPS);
     let shipped = vsdeha::pump::PumpMaps::read_csv(&resources().join(&cfg.pump.maps_dir)).unwrap();

@@ -1,7 +1,7 @@
 //! Invariants of the model: convergence in the step, a locked cylinder, determinism.
 
-use vsdeha::config::VsdehaConfig;
 use vsdeha::motor::MotorModelKind;
+use vsdeha::vsdeha::VsdehaConfig;
 use vsdeha::vsdeha::{RodInput, Vsdeha, VsdehaData};
 use vsdeha_tests::{config, rel, resources};
 

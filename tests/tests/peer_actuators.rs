@@ -378,7 +378,7 @@ fn unknown_keys_in_any_configuration_are_refused_with_their_line() {
             "eha/eha.toml" => vsdeha::eha::EhaConfig::load(&path)
                 .err()
                 .map(|e| e.to_string()),
-            _ => vsdeha::config::VsdehaConfig::load(&path)
+            _ => vsdeha::vsdeha::VsdehaConfig::load(&path)
                 .err()
                 .map(|e| e.to_string()),
         }

@@ -1,10 +1,11 @@
 //! Scenario files and their runner.
 
 use super::metrics::{step_metrics, StepMetrics};
-use crate::config::{parse_toml, VsdehaConfig};
+use crate::data_file::parse_toml;
 use crate::eha::{Eha, EhaConfig, EhaData};
 use crate::energy::EnergyLedger;
 use crate::motor::MotorModelKind;
+use crate::vsdeha::VsdehaConfig;
 use crate::vsdeha::{RodInput, Vsdeha, VsdehaData};
 use crate::ModelError;
 use serde::{Deserialize, Serialize};

@@ -12,7 +12,6 @@
 pub mod fmu;
 
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
-use crate::config::MotorConfig;
 use crate::energy::category::{MANIFOLD, PUMP_VALVE, RELIEF_OR_LEAK, UNIT_CHECK};
 use crate::energy::{advance_booked, EnergyLedger, SolveStats};
 use crate::hydraulics::check_valve::CheckValve;
@@ -25,6 +24,7 @@ use crate::hydraulics::friction::{LuGre, LuGreParams};
 use crate::hydraulics::relief_valve::ReliefValve;
 use crate::hydraulics::seat_valve::{SeatValve, SeatValveParams};
 use crate::hydraulics::Fluid;
+use crate::motor::config::MotorConfig;
 use crate::motor::{Drive, MotorParams};
 use crate::pump::UnitCurve;
 use crate::ModelError;
@@ -97,12 +97,12 @@ pub struct DehaConfig {
 
 impl DehaConfig {
     pub fn load(path: &Path) -> Result<Self, ModelError> {
-        crate::config::load_validated(path, Self::validate)
+        crate::data_file::load_validated(path, Self::validate)
     }
 
     pub fn validate(&self) -> Result<(), String> {
         let c = &self.control;
-        crate::config::require_positive(&[
+        crate::data_file::require_positive(&[
             ("step_s", self.step_s),
             ("fluid.bulk_modulus_pa", self.fluid.bulk_modulus_pa),
             ("fluid.density_kg_m3", self.fluid.density_kg_m3),
@@ -151,7 +151,7 @@ pub struct DehaData {
 impl DehaData {
     pub fn load(config: &DehaConfig, resources: &Path) -> Result<Self, ModelError> {
         let p = &config.pump;
-        let units = crate::config::load_unit_curves(resources, &p.units_file, &p.units)?;
+        let units = crate::pump::units::load_unit_curves(resources, &p.units_file, &p.units)?;
         let motor = config.motor.load_params(resources, p.inertia_kg_m2)?;
         Ok(DehaData { units, motor })
     }

@@ -72,12 +72,12 @@ pub struct DhaConfig {
 
 impl DhaConfig {
     pub fn load(path: &Path) -> Result<Self, ModelError> {
-        crate::config::load_validated(path, Self::validate)
+        crate::data_file::load_validated(path, Self::validate)
     }
 
     pub fn validate(&self) -> Result<(), String> {
         let c = &self.control;
-        crate::config::require_positive(&[
+        crate::data_file::require_positive(&[
             ("step_s", self.step_s),
             ("fluid.bulk_modulus_pa", self.fluid.bulk_modulus_pa),
             ("fluid.density_kg_m3", self.fluid.density_kg_m3),

@@ -8,7 +8,6 @@
 pub mod fmu;
 
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
-use crate::config::MotorConfig;
 use crate::control::position_controller::{PositionController, PositionControllerParams};
 use crate::energy::category::RELIEF_OR_LEAK;
 use crate::energy::EnergyLedger;
@@ -21,6 +20,7 @@ use crate::hydraulics::cylinder::CylinderParams;
 use crate::hydraulics::friction::{LuGre, LuGreParams};
 use crate::hydraulics::relief_valve::ReliefValve;
 use crate::hydraulics::Fluid;
+use crate::motor::config::MotorConfig;
 use crate::motor::{Drive, MotorParams};
 use crate::pump::UnitCurve;
 use crate::ModelError;
@@ -79,11 +79,11 @@ pub struct EhaConfig {
 
 impl EhaConfig {
     pub fn load(path: &Path) -> Result<Self, ModelError> {
-        crate::config::load_validated(path, Self::validate)
+        crate::data_file::load_validated(path, Self::validate)
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        crate::config::require_positive(&[
+        crate::data_file::require_positive(&[
             ("step_s", self.step_s),
             ("fluid.bulk_modulus_pa", self.fluid.bulk_modulus_pa),
             ("cylinder.area_extend_m2", self.cylinder.area_extend_m2),
@@ -121,7 +121,7 @@ pub struct EhaData {
 impl EhaData {
     pub fn load(config: &EhaConfig, resources: &Path) -> Result<Self, ModelError> {
         let p = &config.pump;
-        let measured = crate::config::load_unit_curves(
+        let measured = crate::pump::units::load_unit_curves(
             resources,
             &p.units_file,
             std::slice::from_ref(&p.unit),

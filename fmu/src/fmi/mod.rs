@@ -29,12 +29,12 @@ use model::ModelKind;
 
 /// Every FMU the library exports (the FMU file is `<identifier>.fmu`): one line an architecture.
 pub const MODELS: &[ModelKind] = &[
-    ModelKind::of::<crate::ideal::fmu::IdealModel>(),
-    ModelKind::of::<crate::vsdeha::fmu::VsdehaModel>(),
-    ModelKind::of::<crate::eha::fmu::EhaModel>(),
-    ModelKind::of::<crate::sha::fmu::ShaModel>(),
-    ModelKind::of::<crate::dha::fmu::DhaModel>(),
-    ModelKind::of::<crate::deha::fmu::DehaModel>(),
+    surface::model_kind::<crate::ideal::fmu::IdealModel>(),
+    surface::model_kind::<crate::vsdeha::fmu::VsdehaModel>(),
+    surface::model_kind::<crate::eha::fmu::EhaModel>(),
+    surface::model_kind::<crate::sha::fmu::ShaModel>(),
+    surface::model_kind::<crate::dha::fmu::DhaModel>(),
+    surface::model_kind::<crate::deha::fmu::DehaModel>(),
 ];
 
 /// The model whose GUID this is.

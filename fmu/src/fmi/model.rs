@@ -241,16 +241,6 @@ pub struct ModelKind {
 }
 
 impl ModelKind {
-    /// The FMU of an architecture's variable table.
-    pub const fn of<M: super::surface::ActuatorModel>() -> Self {
-        ModelKind {
-            identifier: M::IDENTIFIER,
-            info: super::surface::info_of::<M>,
-            instantiate: super::surface::SurfaceFmu::<M>::boxed,
-            resources: M::RESOURCES,
-        }
-    }
-
     pub fn guid(&self) -> &'static str {
         (self.info)().guid
     }

@@ -12,7 +12,9 @@
 //! first, also 14–26), 100–199 (Integer outputs), 200–299 (Boolean outputs), 304–399 (Real
 //! parameters), 400–499 (Integer parameters).
 
-use super::model::{Causality::*, FmuModel, ModelInfo, SetOutcome, UnitDef, VarType, Variable};
+use super::model::{
+    Causality::*, FmuModel, ModelInfo, ModelKind, SetOutcome, UnitDef, VarType, Variable,
+};
 use super::table::{Access, Row};
 use crate::actuator::{RodInput, SurfaceActuator, SurfaceArchitecture, SurfaceKinematics};
 use serde::{Deserialize, Serialize};
@@ -211,6 +213,16 @@ pub trait ActuatorModel: Sized + Send + 'static {
 
     /// The model's own variables (value references as in the module documentation).
     fn table() -> Vec<Row<ConfigOf<Self>, Self::Architecture>>;
+}
+
+/// The FMU of an architecture's variable table, as the list of FMUs holds it.
+pub const fn model_kind<M: ActuatorModel>() -> ModelKind {
+    ModelKind {
+        identifier: M::IDENTIFIER,
+        info: info_of::<M>,
+        instantiate: SurfaceFmu::<M>::boxed,
+        resources: M::RESOURCES,
+    }
 }
 
 /// The configuration type of a model's architecture.

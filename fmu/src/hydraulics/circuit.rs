@@ -8,6 +8,7 @@
 //! element for the energy ledger. The VSDEHA and the EHA are two such compositions.
 
 use super::check_valve::CheckValve;
+pub use super::cylinder::Chamber;
 use super::cylinder::CylinderParams;
 use super::flow::{laminar, orifice_then_throttle, turbulent, Flow};
 use super::friction::{LuGre, LuGreParams};
@@ -98,56 +99,6 @@ pub enum NodeVolume {
     Fixed(f64),
     /// chamber `k` of [`Circuit::chambers`]: its dead volume plus its area times its length
     Chamber(usize),
-}
-
-/// One chamber of the piston: its node, the area its pressure acts on and which way it pushes
-/// the rod. An extending chamber grows with the rod position, a retracting one shrinks.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Chamber {
-    pub node: usize,
-    pub area_m2: f64,
-    pub extends: bool,
-    /// lines and manifold on the chamber, m³
-    pub dead_volume_m3: f64,
-}
-
-impl Chamber {
-    /// The two sides of a two-chamber cylinder on nodes `extend` and `retract`.
-    pub fn pair(cylinder: &CylinderParams, extend: usize, retract: usize) -> Vec<Chamber> {
-        vec![
-            Chamber {
-                node: extend,
-                area_m2: cylinder.area_extend_m2,
-                extends: true,
-                dead_volume_m3: cylinder.dead_volume_m3,
-            },
-            Chamber {
-                node: retract,
-                area_m2: cylinder.area_retract_m2,
-                extends: false,
-                dead_volume_m3: cylinder.dead_volume_m3,
-            },
-        ]
-    }
-
-    /// Volume at rod position `x` on a stroke of `stroke_m`, m³.
-    pub fn volume(&self, x: f64, stroke_m: f64) -> f64 {
-        let length = if self.extends {
-            x.clamp(0.0, stroke_m)
-        } else {
-            (stroke_m - x).clamp(0.0, stroke_m)
-        };
-        self.dead_volume_m3 + self.area_m2 * length
-    }
-
-    /// +1 for an extending chamber, −1 for a retracting one.
-    pub fn sign(&self) -> f64 {
-        if self.extends {
-            1.0
-        } else {
-            -1.0
-        }
-    }
 }
 
 /// The composition.

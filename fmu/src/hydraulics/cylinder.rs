@@ -118,9 +118,9 @@ impl FourChamberCylinder {
     }
 
     /// The four chambers on nodes `first_node` … `first_node + 3`.
-    pub fn chambers(&self, first_node: usize) -> Vec<super::circuit::Chamber> {
+    pub fn chambers(&self, first_node: usize) -> Vec<Chamber> {
         (0..4)
-            .map(|i| super::circuit::Chamber {
+            .map(|i| Chamber {
                 node: first_node + i,
                 area_m2: self.areas_m2[i],
                 extends: self.extends[i],
@@ -141,7 +141,7 @@ impl FourChamberCylinder {
         if !self.extends.iter().any(|&e| e) || self.extends.iter().all(|&e| e) {
             return Err("field 'cylinder.extends' must name chambers of both sides".into());
         }
-        crate::config::require_positive(&[
+        crate::data_file::require_positive(&[
             ("cylinder.stroke_m", self.stroke_m),
             ("cylinder.mass_kg", self.mass_kg),
             ("cylinder.dead_volume_m3", self.dead_volume_m3),
@@ -151,5 +151,55 @@ impl FourChamberCylinder {
             ),
         ])?;
         Ok(())
+    }
+}
+
+/// One chamber of the piston: its node, the area its pressure acts on and which way it pushes
+/// the rod. An extending chamber grows with the rod position, a retracting one shrinks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Chamber {
+    pub node: usize,
+    pub area_m2: f64,
+    pub extends: bool,
+    /// lines and manifold on the chamber, m³
+    pub dead_volume_m3: f64,
+}
+
+impl Chamber {
+    /// The two sides of a two-chamber cylinder on nodes `extend` and `retract`.
+    pub fn pair(cylinder: &CylinderParams, extend: usize, retract: usize) -> Vec<Chamber> {
+        vec![
+            Chamber {
+                node: extend,
+                area_m2: cylinder.area_extend_m2,
+                extends: true,
+                dead_volume_m3: cylinder.dead_volume_m3,
+            },
+            Chamber {
+                node: retract,
+                area_m2: cylinder.area_retract_m2,
+                extends: false,
+                dead_volume_m3: cylinder.dead_volume_m3,
+            },
+        ]
+    }
+
+    /// Volume at rod position `x` on a stroke of `stroke_m`, m³.
+    pub fn volume(&self, x: f64, stroke_m: f64) -> f64 {
+        let length = if self.extends {
+            x.clamp(0.0, stroke_m)
+        } else {
+            (stroke_m - x).clamp(0.0, stroke_m)
+        };
+        self.dead_volume_m3 + self.area_m2 * length
+    }
+
+    /// +1 for an extending chamber, −1 for a retracting one.
+    pub fn sign(&self) -> f64 {
+        if self.extends {
+            1.0
+        } else {
+            -1.0
+        }
     }
 }

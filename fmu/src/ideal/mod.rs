@@ -151,8 +151,8 @@ impl crate::actuator::SurfaceArchitecture for IdealActuator {
 
     fn load(resources: &Path, config_file: &str) -> Result<(IdealConfig, ()), String> {
         let path = resources.join(config_file);
-        let config: IdealConfig = crate::config::read_toml(&path).map_err(|e| e.to_string())?;
-        crate::config::require_positive(&[
+        let config: IdealConfig = crate::data_file::read_toml(&path).map_err(|e| e.to_string())?;
+        crate::data_file::require_positive(&[
             ("bandwidth_rad_s", config.bandwidth_rad_s),
             ("rate_limit_rad_s", config.rate_limit_rad_s),
             ("step_s", config.step_s),

@@ -2,6 +2,7 @@
 //! indirect field-oriented speed control, or the reduced model the thesis used in its
 //! hydraulic simulations (2nd-order speed response, power from the Annex B loss tables).
 
+pub mod config;
 pub mod dq;
 pub mod ifoc;
 pub mod losses;
@@ -31,9 +32,9 @@ pub struct DriveEnergy {
     /// the electrical input and the shaft energy counted where their power is positive
     /// (forward through the chain) and where it is negative (returned), J
     #[serde(default)]
-    pub electrical_parts_j: crate::energy::SignedParts,
+    pub electrical_parts_j: crate::energy::parts::SignedParts,
     #[serde(default)]
-    pub shaft_parts_j: crate::energy::SignedParts,
+    pub shaft_parts_j: crate::energy::parts::SignedParts,
 }
 
 impl DriveEnergy {

@@ -4,7 +4,7 @@
 //! eq. 4.11) and where the numbers come from.
 
 use super::UnitCurve;
-use crate::config::read_toml;
+use crate::data_file::read_toml;
 use crate::ModelError;
 use serde::{Deserialize, Serialize};
 use std::path::Path;

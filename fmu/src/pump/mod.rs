@@ -7,6 +7,7 @@ pub mod fit;
 pub mod gear_loss_model;
 pub mod maps;
 pub mod thesis_tables;
+pub mod units;
 
 pub use curve::UnitCurve;
 pub use maps::PumpMaps;

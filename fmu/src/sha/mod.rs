@@ -57,12 +57,12 @@ pub struct ShaConfig {
 
 impl ShaConfig {
     pub fn load(path: &Path) -> Result<Self, ModelError> {
-        crate::config::load_validated(path, Self::validate)
+        crate::data_file::load_validated(path, Self::validate)
     }
 
     pub fn validate(&self) -> Result<(), String> {
         let v = &self.servo_valve;
-        crate::config::require_positive(&[
+        crate::data_file::require_positive(&[
             ("step_s", self.step_s),
             ("supply_pressure_pa", self.supply_pressure_pa),
             ("fluid.bulk_modulus_pa", self.fluid.bulk_modulus_pa),

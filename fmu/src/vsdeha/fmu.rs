@@ -2,8 +2,8 @@
 //! pressures, pump speed, active units, valve states and the energy of every stage. Its
 //! configuration is `resources/vsdeha/elevon.toml`.
 
+use super::VsdehaConfig;
 use super::{pump_set, set_pump_set, Vsdeha, PUMP_SETS};
-use crate::config::VsdehaConfig;
 use crate::fmi::pump_driven::{gross_energies, parameters};
 use crate::fmi::surface::ActuatorModel;
 use crate::fmi::table::{saturating_i32, Row};

@@ -7,11 +7,10 @@
 //! that solve.
 
 mod circuit;
+pub mod config;
 pub mod fmu;
-use circuit::{SUPPLY_EXT, SUPPLY_RET};
 mod signals;
 
-use crate::config::VsdehaConfig;
 use crate::control::assistive_load;
 use crate::control::delay_control::{self, DelayControl};
 use crate::control::position_controller::{FlowDemand, PositionController};
@@ -25,6 +24,8 @@ use crate::motor::{Drive, MotorParams};
 use crate::pump::curve::combination_speed;
 use crate::pump::{PumpMaps, UnitCurve};
 use crate::ModelError;
+use circuit::{SUPPLY_EXT, SUPPLY_RET};
+pub use config::VsdehaConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -95,7 +96,7 @@ pub struct VsdehaData {
 impl VsdehaData {
     pub fn load(config: &VsdehaConfig, resources: &Path) -> Result<Self, ModelError> {
         let p = &config.pump;
-        let units = crate::config::load_unit_curves(resources, &p.units_file, &p.units)?;
+        let units = crate::pump::units::load_unit_curves(resources, &p.units_file, &p.units)?;
         let maps = PumpMaps::read_csv(&resources.join(&p.maps_dir))?;
         let motor = config.motor.load_params(resources, p.inertia_kg_m2)?;
         Ok(VsdehaData {

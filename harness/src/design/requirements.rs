@@ -128,7 +128,7 @@ pub struct DesignFile {
 
 impl DesignFile {
     pub fn load(path: &Path) -> Result<Self, ModelError> {
-        let file: DesignFile = vsdeha::config::read_toml(path)?;
+        let file: DesignFile = vsdeha::data_file::read_toml(path)?;
         file.validate().map_err(|m| ModelError::parse(path, m))?;
         Ok(file)
     }
@@ -166,7 +166,7 @@ impl DesignFile {
             ),
             (None, false) => {}
         }
-        vsdeha::config::require_positive(&positive)?;
+        vsdeha::data_file::require_positive(&positive)?;
         if !(r.max_flow_m3_s > r.min_flow_m3_s) {
             return Err("requirements.max_flow_m3_s must exceed min_flow_m3_s".into());
         }

@@ -2,14 +2,13 @@
 //! resources directory, so the FMU reads the same files from its own `resources/`.
 
 use crate::control::position_controller::PositionControllerParams;
+use crate::data_file::{load_validated, require_positive};
 use crate::hydraulics::check_valve::CheckValve;
 use crate::hydraulics::cylinder::CylinderParams;
 use crate::hydraulics::friction::LuGreParams;
 use crate::hydraulics::relief_valve::ReliefValve;
 use crate::hydraulics::seat_valve::SeatValveParams;
 use crate::hydraulics::Fluid;
-use crate::motor::MotorModelKind;
-use crate::pump::UnitCurve;
 use crate::ModelError;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -69,17 +68,6 @@ pub struct ControlConfig {
     pub supply_pressure_gate: bool,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MotorConfig {
-    pub model: MotorModelKind,
-    /// directory of the motor files, relative to resources/
-    pub dir: String,
-    /// dq sub-steps per hydraulic step
-    pub substeps: usize,
-    pub speed_reference_filter: bool,
-}
-
 /// A whole VSDEHA.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -97,92 +85,10 @@ pub struct VsdehaConfig {
     pub supply_relief: ReliefValve,
     pub manifold: ManifoldConfig,
     pub control: ControlConfig,
-    pub motor: MotorConfig,
+    pub motor: crate::motor::config::MotorConfig,
     /// how the actuator sits on a control surface (the FMU's configuration has it)
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub surface: Option<crate::actuator::SurfaceKinematics>,
-}
-
-/// Unit curves file: `[units.<name>]` tables of [`UnitCurve`] coefficients.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct UnitsFile {
-    pub units: std::collections::BTreeMap<String, UnitCurve>,
-}
-
-/// The unit curves named `names` in the units file `file` (relative to `resources`), in order;
-/// a missing name is an error naming the file.
-pub fn load_unit_curves(
-    resources: &Path,
-    file: &str,
-    names: &[String],
-) -> Result<Vec<UnitCurve>, ModelError> {
-    let path = resources.join(file);
-    let units: UnitsFile = read_toml(&path)?;
-    names
-        .iter()
-        .map(|name| {
-            units.units.get(name).cloned().ok_or_else(|| {
-                ModelError::parse(&path, format!("no unit named '{name}' (config pump.units)"))
-            })
-        })
-        .collect()
-}
-
-impl MotorConfig {
-    /// The motor's data (`dir` under `resources`) with the pump's inertia on its shaft.
-    pub fn load_params(
-        &self,
-        resources: &Path,
-        load_inertia_kg_m2: f64,
-    ) -> Result<crate::motor::MotorParams, ModelError> {
-        let mut motor = crate::motor::MotorParams::load(&resources.join(&self.dir))?;
-        motor.load_inertia_kg_m2 = load_inertia_kg_m2;
-        motor.speed_reference_filter = self.speed_reference_filter;
-        Ok(motor)
-    }
-}
-
-/// Parses a TOML text into `T`, naming the file, line and field on error.
-pub fn parse_toml<T: serde::de::DeserializeOwned>(
-    path: &Path,
-    text: &str,
-) -> Result<T, ModelError> {
-    toml::from_str(text).map_err(|e| {
-        let line = e
-            .span()
-            .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
-        let msg = e.message().to_string();
-        match line {
-            Some(l) => ModelError::parse(path, format!("line {l}: {msg}")),
-            None => ModelError::parse(path, msg),
-        }
-    })
-}
-
-pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, ModelError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
-        path: path.to_owned(),
-        source,
-    })?;
-    parse_toml(path, &text)
-}
-
-/// Reads a configuration file and checks it with `validate`, naming the file on either error.
-pub fn load_validated<T: serde::de::DeserializeOwned>(
-    path: &Path,
-    validate: impl Fn(&T) -> Result<(), String>,
-) -> Result<T, ModelError> {
-    let cfg: T = read_toml(path)?;
-    validate(&cfg).map_err(|m| ModelError::parse(path, m))?;
-    Ok(cfg)
-}
-
-/// Every named value must be a finite positive number.
-pub fn require_positive(fields: &[(&str, f64)]) -> Result<(), String> {
-    match fields.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
-        Some((name, v)) => Err(format!("field '{name}' must be a positive number, got {v}")),
-        None => Ok(()),
-    }
 }
 
 impl VsdehaConfig {
@@ -225,30 +131,5 @@ impl VsdehaConfig {
             return Err("field 'motor.substeps' must be at least 1".into());
         }
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A bad field names its file, its line and itself.
-    #[test]
-    fn toml_errors_name_the_line_and_the_field() {
-        #[derive(Debug, serde::Deserialize)]
-        #[serde(deny_unknown_fields)]
-        #[allow(dead_code)]
-        struct T {
-            a: f64,
-            b: f64,
-        }
-        let e = parse_toml::<T>(Path::new("s.toml"), "a = 1.0\nb = \"x\"\n")
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("s.toml") && e.contains("line 2"), "{e}");
-        let e = parse_toml::<T>(Path::new("s.toml"), "a = 1.0\nb = 2.0\nc = 3.0\n")
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("line 3") && e.contains("`c`"), "{e}");
     }
 }

@@ -1,0 +1,207 @@
+//! One actuator FMU flown on the four elevons through a roll-turn scenario, and its figures:
+//! what the comparison and the sweep both fly.
+
+use crate::fmu_elevons::FmuElevons;
+use aircraft::flight::{Flight, Sample};
+use aircraft::scenario::RollTurn;
+use aircraft::{AircraftData, Surface};
+use indicatif::ProgressBar;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// An actuator FMU to fly, with the name its results are filed under and the Real parameters
+/// set on it (none but for the sweep's variants).
+#[derive(Debug, Clone)]
+pub struct ActuatorSpec {
+    pub name: String,
+    pub path: PathBuf,
+    pub parameters: Vec<(String, f64)>,
+}
+
+impl ActuatorSpec {
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+}
+
+/// Resolves a packaged name (packaging it on demand into `fmu_dir`) or a path.
+pub fn resolve(spec: &str, resources: &Path, fmu_dir: &Path) -> Result<ActuatorSpec, String> {
+    if vsdeha::fmi::model_by_identifier(spec).is_some() {
+        let path = crate::package::package(spec, resources, fmu_dir, None)?;
+        return Ok(ActuatorSpec {
+            name: spec.to_string(),
+            path,
+            parameters: vec![],
+        });
+    }
+    let p = PathBuf::from(spec);
+    if p.is_file() {
+        let name = p
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or(spec)
+            .to_string();
+        return Ok(ActuatorSpec {
+            name,
+            path: p,
+            parameters: vec![],
+        });
+    }
+    Err(format!(
+        "actuator '{spec}' is neither an FMU this project packages ({}) nor an FMU file",
+        crate::package::identifiers().join(", ")
+    ))
+}
+
+/// One surface's figures. Energies from the end of the pre-roll; the ratios are this
+/// actuator's energy over the SHA's on the same surface (`None` without an SHA run), the
+/// savings their inverse (the thesis's "n times less than the SHA", §7.4.1).
+#[derive(Debug, Clone, Serialize)]
+pub struct SurfaceSummary {
+    pub energy_hydraulic_input_j: Option<f64>,
+    pub energy_electrical_j: Option<f64>,
+    pub ratio_to_sha_hydraulic: Option<f64>,
+    pub ratio_to_sha_electrical: Option<f64>,
+    pub saving_vs_sha_hydraulic: Option<f64>,
+    pub saving_vs_sha_electrical: Option<f64>,
+    pub overshoot_pct: f64,
+    pub response_time_s: Option<f64>,
+    pub rms_error_deg: f64,
+    pub peak_hinge_moment_nm: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct RunSummary {
+    pub actuator: String,
+    pub surfaces: std::collections::BTreeMap<String, SurfaceSummary>,
+    pub max_bank_deg: f64,
+    pub altitude_dev_m: f64,
+    pub final_bank_deg: f64,
+    pub wall_clock_s: f64,
+    pub real_time_factor: f64,
+}
+
+/// Response figures on one surface's command event in [t0, t1]. The change asked of the
+/// actuator is Δ = command at t0 − deflection just before t0. Response time: the first time the
+/// deflection is within ±5 % of |Δ| of the command (of the command at that instant, which the
+/// flight control keeps moving a little); for ADMIRE's actuator on a clean step that is
+/// 0.020 + 3·0.05 s, the thesis's 0.168 s. Overshoot: the largest excursion past the command
+/// in the direction of Δ, in % of |Δ|.
+pub fn event_metrics(t: &[f64], cmd: &[f64], defl: &[f64], t0: f64, t1: f64) -> (Option<f64>, f64) {
+    let idx: Vec<usize> = (0..t.len())
+        .filter(|&i| t[i] >= t0 - 1e-9 && t[i] <= t1 + 1e-9)
+        .collect();
+    let Some(&first) = idx.first() else {
+        return (None, 0.0);
+    };
+    let before = if first > 0 {
+        defl[first - 1]
+    } else {
+        defl[first]
+    };
+    let change = cmd[first] - before;
+    if change.abs() < 1e-9 {
+        return (None, 0.0);
+    }
+    let response = idx
+        .iter()
+        .find(|&&i| (defl[i] - cmd[i]).abs() <= 0.05 * change.abs())
+        .map(|&i| t[i] - t0);
+    let over = idx
+        .iter()
+        .map(|&i| (defl[i] - cmd[i]) * change.signum())
+        .fold(0.0, f64::max);
+    (response, 100.0 * over / change.abs())
+}
+
+pub fn run_one(
+    spec: &ActuatorSpec,
+    data: &AircraftData,
+    scenario: &RollTurn,
+    bar: &ProgressBar,
+) -> Result<(RunSummary, Vec<Sample>), String> {
+    let started = std::time::Instant::now();
+    let mut flight = Flight::new(data.clone(), scenario.clone())?;
+    let dt = scenario.step_s;
+    let trim_cmd = Surface::ELEVONS.map(|s| flight.trim.surfaces.get(s));
+    let trim_hinge = {
+        let h = flight.aircraft.hinge_moments(&flight.trim.surfaces);
+        Surface::ELEVONS.map(|s| h.get(s))
+    };
+    let mut elevons = FmuElevons::new(&spec.path, &spec.parameters, trim_cmd, trim_hinge, dt, 1.0)?;
+    let mut rows: Vec<Sample> = Vec::new();
+    flight.run(&mut elevons, |s| {
+        rows.push(*s);
+        bar.set_position((s.t / dt) as u64);
+    })?;
+    let wall = started.elapsed().as_secs_f64();
+    bar.finish_with_message("done");
+    Ok((summarise(spec.name(), scenario, &flight, &rows, wall), rows))
+}
+
+fn summarise(
+    name: &str,
+    scenario: &RollTurn,
+    flight: &Flight,
+    rows: &[Sample],
+    wall: f64,
+) -> RunSummary {
+    let t: Vec<f64> = rows.iter().map(|r| r.t).collect();
+    let mut surfaces = std::collections::BTreeMap::new();
+    for (k, s) in Surface::ELEVONS.iter().enumerate() {
+        let cmd: Vec<f64> = rows.iter().map(|r| r.commands.get(*s)).collect();
+        let defl: Vec<f64> = rows.iter().map(|r| r.deflections.get(*s)).collect();
+        let (response, overshoot) = event_metrics(
+            &t,
+            &cmd,
+            &defl,
+            scenario.event.t_start_s,
+            scenario.event.t_end_s,
+        );
+        let rms = (cmd
+            .iter()
+            .zip(&defl)
+            .map(|(c, d)| (c - d).powi(2))
+            .sum::<f64>()
+            / cmd.len().max(1) as f64)
+            .sqrt();
+        let peak = rows
+            .iter()
+            .map(|r| r.hinge_moments.get(*s).abs())
+            .fold(0.0, f64::max);
+        surfaces.insert(
+            s.code().to_string(),
+            SurfaceSummary {
+                energy_hydraulic_input_j: rows.last().and_then(|r| r.elevon_energy[k].hydraulic_j),
+                energy_electrical_j: rows.last().and_then(|r| r.elevon_energy[k].electrical_j),
+                ratio_to_sha_hydraulic: None,
+                ratio_to_sha_electrical: None,
+                saving_vs_sha_hydraulic: None,
+                saving_vs_sha_electrical: None,
+                overshoot_pct: overshoot,
+                response_time_s: response,
+                rms_error_deg: rms.to_degrees(),
+                peak_hinge_moment_nm: peak,
+            },
+        );
+    }
+    let h0 = flight.trim.altitude_m;
+    RunSummary {
+        actuator: name.to_string(),
+        surfaces,
+        max_bank_deg: rows
+            .iter()
+            .map(|r| r.obs.roll_rad.to_degrees().abs())
+            .fold(0.0, f64::max),
+        altitude_dev_m: rows
+            .iter()
+            .map(|r| (r.obs.altitude_m - h0).abs())
+            .fold(0.0, f64::max),
+        final_bank_deg: rows
+            .last()
+            .map(|r| r.obs.roll_rad.to_degrees())
+            .unwrap_or(0.0),
+        wall_clock_s: wall,
+        real_time_factor: scenario.duration_s / wall.max(1e-9),
+    }
+}
