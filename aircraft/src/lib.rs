@@ -4,10 +4,6 @@
 //! the USAF DATCOM method ([`hinge`], [`surface_hinge`]), a trim routine, and an ADMIRE-style
 //! flight-control system. Data in `resources/aircraft/*.toml`.
 
-// `!(x > 0.0)` is how NaN gets rejected along with the non-positive values, and index loops
-// over parallel arrays read better than zipped iterators here.
-#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
-
 pub mod aero;
 pub mod atmosphere;
 pub mod data;

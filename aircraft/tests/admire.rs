@@ -1,4 +1,4 @@
-//! The aircraft model held against ADMIRE 4.1 (issue 10): derivatives at M 0.5 / 1000 m taken
+//! The aircraft model held against ADMIRE 4.1: derivatives at M 0.5 / 1000 m taken
 //! through the aerodynamics function and compared with the values ADMIRE's own data give
 //! (resources/aircraft/admire-4.1-data.md, §3, §4, §6: single surface ±5° secants, β ±1°, rates
 //! ±0.01; side force CY = −CC), the trim against ADMIRE's trim tables (§9), and two physics
@@ -110,7 +110,7 @@ fn close(ours: f64, admire: f64, floor: f64) -> bool {
     (ours - admire).abs() <= (0.1 * admire.abs()).max(floor)
 }
 
-/// Every coefficient and derivative the issue lists, α 0–12° at M 0.5, within 10 % (floors for
+/// Every coefficient and derivative of `admire-4.1-data.md` §3, α 0–12° at M 0.5, within 10 % (floors for
 /// small values: 0.002 for the coefficients, 5e-5 per degree, 0.005 per rad of β, 0.01 per unit
 /// rate), with its sign.
 #[test]

@@ -187,7 +187,7 @@ fn load_factor_command_at_high_mach_holds_a_level_turn() {
 }
 
 /// A pilot key the flight would not read is refused with its line: the roll-turn flies the
-/// stick table, so a bank gain beside it does nothing (issue 10).
+/// stick table, so a bank gain beside it does nothing.
 #[test]
 fn a_bank_gain_beside_the_stick_table_is_refused_with_its_line() {
     let text = std::fs::read_to_string(resources().join("scenarios/roll-turn.toml")).unwrap();

@@ -2,11 +2,7 @@
 //!
 //! The physics (thesis ch. 5–7) knows nothing of FMI: components own their equations and a
 //! `step`, the [`vsdeha::Vsdeha`] actuator composes them, and the [`fmi`] module exports any
-//! [`actuator::Actuator`] as an FMI 2.0 co-simulation unit. All quantities are SI.
-
-// `!(x > 0.0)` is how NaN gets rejected along with the non-positive values, and index loops
-// over parallel arrays read better than zipped iterators here.
-#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
+//! architecture with its variable table ([`fmi::surface::ActuatorModel`]) as an FMI 2.0 co-simulation unit. All quantities are SI.
 
 pub mod actuator;
 pub mod bench;

@@ -90,7 +90,7 @@ pub fn bracket(axis: &[f64], x: f64) -> (usize, f64) {
 pub struct Table2 {
     pub x: Vec<f64>,
     pub y: Vec<f64>,
-    /// values[ix][iy]
+    /// `values[ix][iy]`
     pub values: Vec<Vec<f64>>,
 }
 

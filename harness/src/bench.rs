@@ -117,7 +117,7 @@ pub fn summary_json(results: &[CaseResult]) -> serde_json::Value {
                     "pump": e.pump_loss_j(),
                     "pump_outlet_valves": e.pump_valve_loss_j,
                     "unit_check_valves": e.check_valve_loss_j,
-                    "manifold": e.manifold_loss_j,
+                    "manifold": e.control_valve_loss_j,
                     "relief_and_leakage": e.relief_and_leakage_loss_j,
                     "return_line_exchange": e.return_line_exchange_j,
                     "cylinder_friction": e.friction_loss_j,
@@ -165,7 +165,7 @@ fn print_table(results: &[CaseResult]) {
             "  energy J: electrical {:.1}  shaft {:.1}  DHP hydraulic {:.1}  cylinder hydraulic {:.1}  cylinder mechanical {:.1}  (balance residual {:.2e})",
             e.electrical_j(),
             e.shaft_j(),
-            e.dhp_hydraulic_j,
+            e.pump_hydraulic_j,
             e.cylinder_hydraulic_j,
             e.cylinder_mechanical_j,
             r.energy_balance_residual

@@ -1,6 +1,6 @@
 //! Elevon actuators that are FMI 2.0 co-simulation FMUs with the surface-actuator interface
-//! (README: inputs `deflection_command` [rad] and `hinge_moment` [N·m], outputs `deflection`
-//! [rad], `electrical_power`, `energy_electrical`, `energy_hydraulic_input` …), loaded with the
+//! (README: inputs `deflection_command` (rad) and `hinge_moment` (N·m), outputs `deflection`
+//! (rad), `electrical_power`, `energy_electrical`, `energy_hydraulic_input` …), loaded with the
 //! `fmi` crate, one instance per elevon. Variables are found by name.
 
 use aircraft::flight::{ActuatorEnergy, ElevonActuators};

@@ -1,9 +1,5 @@
 //! The `vsdeha` command's library: bench runs, pump maps, FMU packaging.
 
-// `!(x > 0.0)` is how NaN gets rejected along with the non-positive values, and index loops
-// over parallel arrays read better than zipped iterators here.
-#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
-
 pub mod actuator_run;
 pub mod aircraft_report;
 pub mod bench;

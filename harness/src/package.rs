@@ -18,7 +18,7 @@ pub struct PackageArgs {
     pub library: Option<PathBuf>,
 }
 
-/// The cdylib next to the running executable (target/<profile>/libvsdeha.so), built first.
+/// The cdylib next to the running executable (`target/<profile>/libvsdeha.so`), built first.
 ///
 /// Cargo builds a dependency's `cdylib` only when that crate itself is built, not when the
 /// harness that depends on it is; so, run from a checkout, this asks cargo for it (a no-op when

@@ -1,4 +1,4 @@
-//! `vsdeha timing`: the speed figures the issues ask for, measured on this machine (wall clock,
+//! `vsdeha timing`: the speed figures of the README, measured on this machine (wall clock,
 //! best of a few runs). Benchmarks, not tests: nothing here asserts a speed.
 
 use aircraft::flight::{Flight, IdealElevons};
@@ -60,7 +60,7 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         scenario.duration_s / wall
     );
 
-    // 2. the FMU through the fmi crate against the same model in process (issue: ≤ 5 % cost)
+    // 2. the FMU through the fmi crate against the same model in process
     let fmu = crate::package::package(
         "vsdeha",
         resources,
@@ -109,7 +109,7 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
     );
     let _ = std::fs::remove_dir_all(fmu.parent().unwrap_or(Path::new("/nonexistent")));
 
-    // 3. the aircraft with ideal actuators through the roll-turn (issue: ≥ 1000× real time)
+    // 3. the aircraft with ideal actuators through the roll-turn
     let rt = RollTurn::load(&resources.join("scenarios/roll-turn.toml"))?;
     let data = AircraftData::load(&resources.join(&rt.aircraft))?;
     let wall = best(a.repeat, || {
@@ -127,7 +127,7 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
     );
 
     // 4. the whole default comparison, as `vsdeha roll-turn` runs it: packaging, every
-    //    architecture on the four elevons in parallel, files, charts (issue: ≤ 20 s)
+    //    architecture on the four elevons in parallel, files, charts
     let out = std::env::temp_dir().join(format!("vsdeha-timing-rt-{}", std::process::id()));
     let mut quiet_runs = 0;
     let wall = best(a.repeat, || {

@@ -34,7 +34,7 @@ fn halving_the_steps_barely_moves_the_energies() {
         for (name, x, y) in [
             ("electrical", a.electrical_j(), b.electrical_j()),
             ("shaft", a.shaft_j(), b.shaft_j()),
-            ("dhp", a.dhp_hydraulic_j, b.dhp_hydraulic_j),
+            ("dhp", a.pump_hydraulic_j, b.pump_hydraulic_j),
             (
                 "cylinder hydraulic",
                 a.cylinder_hydraulic_j,

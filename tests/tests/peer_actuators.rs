@@ -237,7 +237,7 @@ fn digital_actuators_hydraulic_balances_close() {
         e.hydraulic_input_j
     );
     let r = deha.state.energy.hydraulic_residual_j();
-    let input = deha.state.energy.dhp_hydraulic_j;
+    let input = deha.state.energy.pump_hydraulic_j;
     assert!(r.abs() < 0.01 * input, "DEHA residual {r} J of {input} J");
 }
 
@@ -339,7 +339,7 @@ fn deha_holding_circulates_its_units_flow_through_the_vent_valves() {
     let e0 = a.state.energy;
     a.advance(0.5, &hold(0.02, 4000.0)).unwrap();
     let e1 = a.state.energy;
-    let pumped = e1.dhp_hydraulic_j - e0.dhp_hydraulic_j;
+    let pumped = e1.pump_hydraulic_j - e0.pump_hydraulic_j;
     let vented = e1.pump_valve_loss_j - e0.pump_valve_loss_j;
     assert!(a.state.selection.is_none(), "holding");
     assert!(

@@ -107,7 +107,7 @@ fn gross_and_returned_parts_pin() {
         for (stage, parts, signed) in [
             ("electrical", p.electrical, e.electrical_j()),
             ("shaft", p.shaft, e.shaft_j()),
-            ("dhp_hydraulic", p.dhp_hydraulic, e.dhp_hydraulic_j),
+            ("dhp_hydraulic", p.pump_hydraulic, e.pump_hydraulic_j),
             (
                 "cylinder_hydraulic",
                 p.cylinder_hydraulic,

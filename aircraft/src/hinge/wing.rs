@@ -115,9 +115,9 @@ fn span_factor(chart: &Chart1, ei: f64, eo: f64, clamps: &mut Vec<String>) -> Re
 /// lifting-line theory for aspect ratio and sweep, plus the lifting-surface increments ΔC_hα
 /// and ΔC_hδ. Compressibility enters only through the section values.
 ///
-/// * C_hα = A cos Λ/(A + 2 cos Λ)·c_hα(M) + ΔC_hα, ΔC_hα = [19a](A)·c_lα·B₂·K_α·cos Λ
+/// * C_hα = A cos Λ/(A + 2 cos Λ)·c_hα(M) + ΔC_hα, ΔC_hα = \[19a\](A)·c_lα·B₂·K_α·cos Λ
 /// * C_hδ = cos Λ cos Λ_HL·[c_hδ(M) + α_δ·c_hα(M)·2 cos Λ/(A + 2 cos Λ)] + ΔC_hδ,
-///   ΔC_hδ = [15a](E′, A)·(Δc_l/δ)·B₂·K_δ·cos Λ cos Λ_HL
+///   ΔC_hδ = \[15a\](E′, A)·(Δc_l/δ)·B₂·K_δ·cos Λ cos Λ_HL
 pub fn wing_derivatives(
     charts: &DatcomCharts,
     section: &SectionDerivatives,

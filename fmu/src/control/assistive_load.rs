@@ -7,7 +7,7 @@
 //! - The outermost membership functions of each input (NH, PH; Backward, Forward) are
 //!   shoulders, full beyond their peak, so a load or a direction beyond the table's range still
 //!   counts.
-//! - The direction input is the position error, reference less position, in µm (issue 12 §5).
+//! - The direction input is the position error, reference less position, in µm (README, "Modelling choices").
 //!   Table 5.3 gives no unit; §5.5.4 derives the direction from "the cylinder displacement
 //!   command", the reference, and gives both dead zones the purpose of keeping "the noise
 //!   effect of the sensors" out — so the signal carries the measured position, as the error

@@ -4,7 +4,7 @@
 //! chamber. The thesis's values are 0.01 s for the manifold and 0.047 s for the pump (§7.1);
 //! eq. 5.27 gives the minimum from the valve timings.
 //!
-//! A stop is the one change the thesis leaves unsynchronised (issue 12 §4): every manifold valve
+//! A stop is the one change the thesis leaves unsynchronised: every manifold valve
 //! closes while the pump units are released to the return. The manifold's normally-closed valves
 //! shut in a few ms, the units' normally-open outlet valves vent only after their longer
 //! de-energising delay, and in between the still-turning pump drives the dead supply line up

@@ -12,7 +12,7 @@
 pub mod fmu;
 
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
-use crate::energy::category::{MANIFOLD, PUMP_VALVE, RELIEF_OR_LEAK, UNIT_CHECK};
+use crate::energy::category::{CONTROL_VALVES, PUMP_VALVE, RELIEF_OR_LEAK, UNIT_CHECK};
 use crate::energy::{advance_booked, EnergyLedger, SolveStats};
 use crate::hydraulics::check_valve::CheckValve;
 use crate::hydraulics::circuit::{
@@ -296,13 +296,13 @@ fn compose(c: &DehaConfig) -> Circuit {
             node(SUPPLY),
             chamber,
             valve(CHAMBER_VALVES, i),
-            MANIFOLD,
+            CONTROL_VALVES,
         ));
         elements.push(element(
             chamber,
             tank,
             valve(CHAMBER_VALVES, CHAMBERS + i),
-            MANIFOLD,
+            CONTROL_VALVES,
         ));
         elements.push(element(
             tank,

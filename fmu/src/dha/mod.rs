@@ -11,7 +11,7 @@ pub mod fmu;
 
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 use crate::central_supply::CentralSupply;
-use crate::energy::category::{MANIFOLD, RELIEF_OR_LEAK};
+use crate::energy::category::{CONTROL_VALVES, RELIEF_OR_LEAK};
 use crate::energy::{advance_booked, EnergyLedger, SolveStats};
 use crate::hydraulics::check_valve::CheckValve;
 use crate::hydraulics::circuit::{
@@ -201,7 +201,7 @@ fn compose(c: &DhaConfig) -> Circuit {
                     index: LINES * i + l,
                     paths: 1.0,
                 },
-                ledger: MANIFOLD,
+                ledger: CONTROL_VALVES,
             });
         }
         elements.push(Element {

@@ -7,8 +7,8 @@
 //! takes ½·C·Δp² out of each volume every step: that numerical term is booked on its own
 //! ([`EnergyLedger::integration_j`], 19–25 J of the bench cycle, halving with the step), so the
 //! hydraulic residual measures what is left — the Newton tolerance and any bookkeeping fault.
-//! (Issue 12 asks for residuals per stage; the reduced drive's electrical stage is still closed
-//! by its own construction.)
+//! Each stage's residual is reported on its own ([`EnergyLedger::stage_residuals`]); the
+//! reduced drive's electrical stage is closed by its own construction.
 
 use crate::actuator::ActuatorEnergies;
 use crate::hydraulics::circuit::{
@@ -25,8 +25,10 @@ pub use parts::{SignedParts, StageParts, StageResiduals};
 pub struct EnergyLedger {
     /// drive (inverter + motor) and its losses
     pub drive: DriveEnergy,
-    /// DHP hydraulic output Σ Δp_k·q_k (eq. 7.3)
-    pub dhp_hydraulic_j: f64,
+    /// pump hydraulic output Σ Δp_k·q_k (eq. 7.3; the DHP's in the VSDEHA), or what the lines
+    /// deliver for a line-fed actuator
+    #[serde(rename = "dhp_hydraulic_j")]
+    pub pump_hydraulic_j: f64,
     /// cylinder hydraulic input (p_ext·A_ext − p_ret·A_ret)·v (eq. 7.4)
     pub cylinder_hydraulic_j: f64,
     /// work on the external load F_L·v (eq. 7.5)
@@ -35,8 +37,10 @@ pub struct EnergyLedger {
     pub pump_valve_loss_j: f64,
     /// unit check valves into the supply line
     pub check_valve_loss_j: f64,
-    /// manifold supply, return and brake paths
-    pub manifold_loss_j: f64,
+    /// the control valves between the source and the chambers: the VSDEHA's manifold (supply,
+    /// return, brake), the SHA's servo valve, the DHA's and DEHA's chamber valves
+    #[serde(rename = "manifold_loss_j")]
+    pub control_valve_loss_j: f64,
     /// relief valves, anti-cavitation valves and cylinder leakage
     pub relief_and_leakage_loss_j: f64,
     /// net p_T·q handed to the pressurised return line minus p_s·q drawn from the suction
@@ -60,7 +64,8 @@ pub struct EnergyLedger {
     pub pump_shaft_j: f64,
     /// eq. 7.3–7.5 split by the sign of their power
     #[serde(default)]
-    pub dhp_hydraulic_parts_j: SignedParts,
+    #[serde(rename = "dhp_hydraulic_parts_j")]
+    pub pump_hydraulic_parts_j: SignedParts,
     #[serde(default)]
     pub cylinder_hydraulic_parts_j: SignedParts,
     #[serde(default)]
@@ -75,8 +80,9 @@ pub mod category {
     pub const PUMP_VALVE: usize = 0;
     /// unit check valves into the supply line
     pub const UNIT_CHECK: usize = 1;
-    /// manifold supply, return and brake paths
-    pub const MANIFOLD: usize = 2;
+    /// the control valves between the source and the chambers (the VSDEHA's manifold, the
+    /// SHA's servo valve, the DHA's and DEHA's chamber valves)
+    pub const CONTROL_VALVES: usize = 2;
     /// relief valves, anti-cavitation valves, drains and leakage
     pub const RELIEF_OR_LEAK: usize = 3;
 }
@@ -97,17 +103,17 @@ impl EnergyLedger {
         self.integration_j += terms.volumes_j;
         self.piston_integration_j += terms.piston_j;
         self.pump_shaft_j += w.pump_shaft_w * dt;
-        self.dhp_hydraulic_j += w.pump_hydraulic_w * dt;
+        self.pump_hydraulic_j += w.pump_hydraulic_w * dt;
         self.pump_valve_loss_j += w.ledger_w[category::PUMP_VALVE] * dt;
         self.check_valve_loss_j += w.ledger_w[category::UNIT_CHECK] * dt;
-        self.manifold_loss_j += w.ledger_w[category::MANIFOLD] * dt;
+        self.control_valve_loss_j += w.ledger_w[category::CONTROL_VALVES] * dt;
         self.relief_and_leakage_loss_j += w.ledger_w[category::RELIEF_OR_LEAK] * dt;
         self.return_line_exchange_j += (w.to_boundaries_w - w.drawn_by_pumps_w) * dt;
         self.cylinder_hydraulic_j += w.cylinder_hydraulic_w * dt;
         let [f_fric, f_load, f_stop] = forces;
         self.friction_loss_j += f_fric * v * dt;
         self.cylinder_mechanical_j += f_load * v * dt;
-        self.dhp_hydraulic_parts_j.book(w.pump_hydraulic_w, dt);
+        self.pump_hydraulic_parts_j.book(w.pump_hydraulic_w, dt);
         self.cylinder_hydraulic_parts_j
             .book(w.cylinder_hydraulic_w, dt);
         self.cylinder_mechanical_parts_j.book(f_load * v, dt);
@@ -126,14 +132,14 @@ impl EnergyLedger {
     /// Shaft energy the pump side took and did not convert to hydraulic energy (the units'
     /// torque and flow curves: eq. 4.10 against eq. 4.9).
     pub fn pump_loss_j(&self) -> f64 {
-        self.pump_shaft_j - self.dhp_hydraulic_j
+        self.pump_shaft_j - self.pump_hydraulic_j
     }
 
     /// All losses after the shaft that are computed element by element.
     pub fn hydraulic_losses_j(&self) -> f64 {
         self.pump_valve_loss_j
             + self.check_valve_loss_j
-            + self.manifold_loss_j
+            + self.control_valve_loss_j
             + self.relief_and_leakage_loss_j
             + self.return_line_exchange_j
     }
@@ -178,7 +184,7 @@ impl EnergyLedger {
             (entering.abs() > 0.0).then(|| residual / entering.abs())
         };
         let hydraulic_in = if drive.is_some() {
-            self.dhp_hydraulic_j
+            self.pump_hydraulic_j
         } else {
             self.supplied_by_lines_j()
         };
@@ -203,7 +209,7 @@ impl EnergyLedger {
     pub fn pump_driven_energies(&self) -> ActuatorEnergies {
         ActuatorEnergies {
             electrical_j: self.electrical_j(),
-            hydraulic_input_j: self.dhp_hydraulic_j,
+            hydraulic_input_j: self.pump_hydraulic_j,
             mechanical_output_j: self.cylinder_mechanical_j,
             balance_residual_j: self.residual_j(),
         }
@@ -227,7 +233,7 @@ impl EnergyLedger {
         [
             self.electrical_j(),
             self.shaft_j(),
-            self.dhp_hydraulic_j,
+            self.pump_hydraulic_j,
             self.cylinder_hydraulic_j,
             self.cylinder_mechanical_j,
         ]
@@ -237,7 +243,7 @@ impl EnergyLedger {
         StageParts {
             electrical: self.drive.electrical_parts_j,
             shaft: self.drive.shaft_parts_j,
-            dhp_hydraulic: self.dhp_hydraulic_parts_j,
+            pump_hydraulic: self.pump_hydraulic_parts_j,
             cylinder_hydraulic: self.cylinder_hydraulic_parts_j,
             cylinder_mechanical: self.cylinder_mechanical_parts_j,
         }
@@ -261,7 +267,7 @@ impl EnergyLedger {
     }
 
     pub fn hydraulic_residual_j(&self) -> f64 {
-        self.dhp_hydraulic_j
+        self.pump_hydraulic_j
             - (self.hydraulic_losses_j()
                 + self.compression_stored_change_j
                 + self.integration_j

@@ -49,7 +49,8 @@ impl SignedParts {
 pub struct StageParts {
     pub electrical: SignedParts,
     pub shaft: SignedParts,
-    pub dhp_hydraulic: SignedParts,
+    #[serde(rename = "dhp_hydraulic")]
+    pub pump_hydraulic: SignedParts,
     pub cylinder_hydraulic: SignedParts,
     pub cylinder_mechanical: SignedParts,
 }
@@ -69,7 +70,7 @@ impl StageParts {
         [
             self.electrical,
             self.shaft,
-            self.dhp_hydraulic,
+            self.pump_hydraulic,
             self.cylinder_hydraulic,
             self.cylinder_mechanical,
         ]

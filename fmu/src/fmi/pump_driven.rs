@@ -82,7 +82,7 @@ pub fn gross_energies<C, A: 'static>(ledger: fn(&A) -> &EnergyLedger) -> Vec<Row
     vec![
         Row::real_output("energy_gross_electrical", 40, "J", "electrical input over positive power only (eq. 7.1, gross)", move |a: &A| ledger(a).stage_parts().electrical.forward_j),
         Row::real_output("energy_gross_shaft", 41, "J", "shaft energy over positive power only (eq. 7.2, gross)", move |a: &A| ledger(a).stage_parts().shaft.forward_j),
-        Row::real_output("energy_gross_pump_hydraulic", 42, "J", "pump hydraulic output over positive power only (eq. 7.3, gross)", move |a: &A| ledger(a).stage_parts().dhp_hydraulic.forward_j),
+        Row::real_output("energy_gross_pump_hydraulic", 42, "J", "pump hydraulic output over positive power only (eq. 7.3, gross)", move |a: &A| ledger(a).stage_parts().pump_hydraulic.forward_j),
         Row::real_output("energy_gross_cylinder_hydraulic", 43, "J", "cylinder hydraulic input over positive power only (eq. 7.4, gross): an assistive load's return not subtracted", move |a: &A| ledger(a).stage_parts().cylinder_hydraulic.forward_j),
         Row::real_output("energy_gross_cylinder_mechanical", 44, "J", "work on the load over positive power only (eq. 7.5, gross)", move |a: &A| ledger(a).stage_parts().cylinder_mechanical.forward_j),
     ]

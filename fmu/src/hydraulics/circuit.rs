@@ -5,7 +5,7 @@
 //! DEHA's cylinder of Table 6.9) are nodes. An architecture says which
 //! component joins which nodes; this module assembles the implicit step (backward Euler, damped
 //! Newton on node pressures and piston velocity, [`super::network`]) and the power of every
-//! element for the energy ledger. The VSDEHA and the EHA are two such compositions.
+//! element for the energy ledger. Every architecture (VSDEHA, EHA, SHA, DHA, DEHA) is such a composition.
 
 use super::check_valve::CheckValve;
 pub use super::cylinder::Chamber;

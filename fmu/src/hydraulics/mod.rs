@@ -1,5 +1,5 @@
 //! Hydraulic components (thesis §5.3). Each owns its parameters, state and equations; the
-//! [`network::Network`] solves the node pressures implicitly, because the hydraulics is stiff
+//! [`network`] solves the node pressures implicitly, because the hydraulics is stiff
 //! (a 1e-6 m³ volume behind an orifice has a time constant of microseconds, SPEC §2).
 
 pub mod check_valve;

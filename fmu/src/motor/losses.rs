@@ -8,9 +8,9 @@ use std::path::Path;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LossTables {
-    /// inverter loss [W] over (speed rad/s, torque N·m)
+    /// inverter loss, W, over (speed rad/s, torque N·m)
     pub inverter: Table2,
-    /// inverter + motor loss [W] over (speed rad/s, torque N·m)
+    /// inverter + motor loss, W, over (speed rad/s, torque N·m)
     pub total: Table2,
 }
 

@@ -46,7 +46,7 @@ pub struct PumpMaps {
     pub spec: MapSpec,
     pub pressures_pa: Vec<f64>,
     pub flows_m3_s: Vec<f64>,
-    /// unit-combination bit mask, [pressure][flow]
+    /// unit-combination bit mask, `[pressure][flow]`
     pub selection: Vec<Vec<u8>>,
     pub speed_rad_s: Vec<Vec<f64>>,
     pub efficiency: Vec<Vec<f64>>,

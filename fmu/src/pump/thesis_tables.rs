@@ -5,12 +5,12 @@ use crate::table::read_csv;
 use crate::ModelError;
 use std::path::Path;
 
-/// One table over pressure [bar] rows × flow [L/min] columns.
+/// One table over pressure (bar) rows × flow (L/min) columns.
 #[derive(Debug, Clone)]
 pub struct ThesisTable {
     pub pressures_bar: Vec<f64>,
     pub flows_lpm: Vec<f64>,
-    /// values[row][col]
+    /// `values[row][col]`
     pub values: Vec<Vec<f64>>,
 }
 

@@ -11,7 +11,7 @@ pub mod fmu;
 
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 pub use crate::central_supply::CentralSupply;
-use crate::energy::category::{MANIFOLD, RELIEF_OR_LEAK};
+use crate::energy::category::{CONTROL_VALVES, RELIEF_OR_LEAK};
 use crate::energy::{advance_booked, EnergyLedger, SolveStats};
 use crate::hydraulics::check_valve::CheckValve;
 use crate::hydraulics::circuit::{
@@ -165,10 +165,10 @@ fn compose(c: &ShaConfig) -> Circuit {
         volumes: vec![NodeVolume::Chamber(0), NodeVolume::Chamber(1)],
         boundary_pressures_pa: vec![c.supply_pressure_pa, c.return_pressure_pa],
         elements: vec![
-            element(p, a, edge(true), MANIFOLD),
-            element(b, t, edge(true), MANIFOLD),
-            element(p, b, edge(false), MANIFOLD),
-            element(a, t, edge(false), MANIFOLD),
+            element(p, a, edge(true), CONTROL_VALVES),
+            element(b, t, edge(true), CONTROL_VALVES),
+            element(p, b, edge(false), CONTROL_VALVES),
+            element(a, t, edge(false), CONTROL_VALVES),
             element(t, a, Restriction::Check(c.anti_cavitation), RELIEF_OR_LEAK),
             element(t, b, Restriction::Check(c.anti_cavitation), RELIEF_OR_LEAK),
             element(

@@ -4,7 +4,7 @@
 //! its energy ledger.
 
 use super::*;
-use crate::energy::category::{MANIFOLD as LEDGER_MANIFOLD, PUMP_VALVE as LEDGER_PUMP_VALVE};
+use crate::energy::category::{CONTROL_VALVES as LEDGER_MANIFOLD, PUMP_VALVE as LEDGER_PUMP_VALVE};
 use crate::energy::category::{
     RELIEF_OR_LEAK as LEDGER_RELIEF_OR_LEAK, UNIT_CHECK as LEDGER_UNIT_CHECK,
 };
@@ -23,7 +23,7 @@ const BRAKE_RET: usize = 5;
 
 /// Valve banks handed to the circuit: the pump-unit outlet valves and the manifold valves.
 const PUMP_VALVES: usize = 0;
-const MANIFOLD: usize = 1;
+const CONTROL_VALVES: usize = 1;
 
 /// Boundaries of fixed pressure: the pressurised return line and the pump suction.
 const TANK: usize = 0;
@@ -44,12 +44,12 @@ pub(super) fn compose(config: &VsdehaConfig, n: usize) -> Circuit {
         ledger,
     };
     let manifold = |index| Restriction::Valve {
-        bank: MANIFOLD,
+        bank: CONTROL_VALVES,
         index,
         paths,
     };
     let brake = |index| Restriction::ValveThrottle {
-        bank: MANIFOLD,
+        bank: CONTROL_VALVES,
         index,
         paths,
         throttle_m5_ns: m.brake_throttle_m5_ns,

@@ -58,8 +58,8 @@ pub struct ControlConfig {
     pub min_valve_change_interval_s: f64,
     pub manifold_sync_delay_s: f64,
     pub pump_sync_delay_s: f64,
-    /// at a stop, hold the manifold's closing until the pump units have vented (issue 12 §4,
-    /// `control::delay_control::stop_delay_s`; not in the thesis)
+    /// at a stop, hold the manifold's closing until the pump units have vented
+    /// (`control::delay_control::stop_delay_s`; not in the thesis)
     pub synchronise_stop: bool,
     pub assistive_load_enabled: bool,
     /// hold a supply valve closed until the supply line reaches the chamber's pressure (not in

@@ -54,7 +54,7 @@ impl ActuatorModel for VsdehaModel {
             Row::real_output("pump_torque", 19, "N.m", "shaft torque of the pump units", |a: &Vsdeha| a.state.pump_torque_nm),
             Row::real_output("flow_demand", 20, "m3/s", "flow demand of the position controller, extending positive", |a: &Vsdeha| a.state.demand.0).display("L/min"),
             Row::real_output("energy_shaft", 23, "J", "cumulative shaft energy (eq. 7.2)", |a: &Vsdeha| a.state.energy.shaft_j()),
-            Row::real_output("energy_dhp_hydraulic", 24, "J", "cumulative hydraulic output of the pump units (eq. 7.3)", |a: &Vsdeha| a.state.energy.dhp_hydraulic_j),
+            Row::real_output("energy_dhp_hydraulic", 24, "J", "cumulative hydraulic output of the pump units (eq. 7.3)", |a: &Vsdeha| a.state.energy.pump_hydraulic_j),
             Row::real_output("energy_cylinder_hydraulic", 25, "J", "cumulative hydraulic input of the cylinder (eq. 7.4)", |a: &Vsdeha| a.state.energy.cylinder_hydraulic_j),
             Row::real_output("energy_cylinder_mechanical", 26, "J", "cumulative work done on the load (eq. 7.5)", |a: &Vsdeha| a.state.energy.cylinder_mechanical_j),
             Row::integer_output("active_units", 100, "pump units switched to the supply, bit mask (bit 0 = first unit)", |a: &Vsdeha| a.active_units() as i32),

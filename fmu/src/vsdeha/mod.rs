@@ -480,7 +480,7 @@ mod tests {
         Vsdeha::new_loaded(config, &data, 0.05, 12_000.0)
     }
 
-    /// Issue 12 §3: the unit selector and the speed command read the maps at the units'
+    /// The unit selector and the speed command read the maps at the units'
     /// differential, the loaded chamber less the suction: with a 1 MPa suction that is 1 MPa
     /// below the chamber's gauge pressure, with an atmospheric one the chamber's pressure.
     #[test]

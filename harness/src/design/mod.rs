@@ -28,7 +28,7 @@ pub struct DesignArgs {
     /// requirements file (resources/design/*.toml)
     #[arg(long)]
     requirements: PathBuf,
-    /// pump database: a directory of unit files (resources/pumps/database/<set>); give it
+    /// pump database: a directory of unit files (`resources/pumps/database/<set>`); give it
     /// more than once to draw from several
     #[arg(long, required = true)]
     database: Vec<PathBuf>,
