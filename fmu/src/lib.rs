@@ -5,7 +5,6 @@
 //! architecture with its variable table ([`fmi::surface::ActuatorModel`]) as an FMI 2.0 co-simulation unit. All quantities are SI.
 
 pub mod actuator;
-pub mod bench;
 pub mod central_supply;
 pub mod control;
 pub mod data_file;
@@ -20,7 +19,6 @@ pub mod ideal;
 pub mod motor;
 pub mod pump;
 pub mod sha;
-pub mod sizing;
 pub mod table;
 pub mod vsdeha;
 

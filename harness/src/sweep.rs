@@ -6,6 +6,7 @@
 //! levels.
 
 use crate::actuator_run::{resolve, run_one, ActuatorSpec, RunSummary};
+use crate::sizing::ElevonDuty;
 use aircraft::scenario::RollTurn;
 use aircraft::AircraftData;
 use indicatif::ProgressBar;
@@ -13,7 +14,6 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
-use vsdeha::sizing::ElevonDuty;
 
 /// One SHA variant and what it gives.
 #[derive(Debug, Clone, Serialize)]

@@ -1,6 +1,7 @@
 //! `vsdeha timing`: the speed figures of the README, measured on this machine (wall clock,
 //! best of a few runs). Benchmarks, not tests: nothing here asserts a speed.
 
+use crate::bench::{run_case, Scenario};
 use aircraft::flight::{Flight, IdealElevons};
 use aircraft::scenario::RollTurn;
 use aircraft::AircraftData;
@@ -9,7 +10,6 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use std::path::Path;
 use std::time::Instant;
-use vsdeha::bench::{run_case, Scenario};
 use vsdeha::fmi::model::FmuModel;
 use vsdeha::fmi::surface::vr;
 use vsdeha::motor::MotorModelKind;

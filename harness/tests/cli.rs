@@ -229,7 +229,8 @@ fn sizing_names_a_bad_duty_field() {
 /// m² at 21 MPa, 1.5477e-3 m² at 35 MPa.
 #[test]
 fn the_sweep_grid_resizes_the_piston_per_supply() {
-    let duty = vsdeha::sizing::ElevonDuty::load(&resources().join("sizing/elevon.toml")).unwrap();
+    let duty =
+        vsdeha_harness::sizing::ElevonDuty::load(&resources().join("sizing/elevon.toml")).unwrap();
     let g = vsdeha_harness::sweep::grid(&duty, &[21.0, 35.0], &[0.1, 0.5]);
     let names: Vec<&str> = g.iter().map(|v| v.name.as_str()).collect();
     assert_eq!(

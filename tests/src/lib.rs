@@ -1,10 +1,10 @@
 //! Shared helpers of the integration tests: the repository's resources and cached runs.
 
 use std::path::PathBuf;
-use vsdeha::bench::{run_case, CaseResult, Scenario};
 use vsdeha::motor::MotorModelKind;
 use vsdeha::vsdeha::VsdehaConfig;
 use vsdeha::vsdeha::{RodInput, Vsdeha, VsdehaData};
+use vsdeha_harness::bench::{run_case, CaseResult, Scenario};
 
 pub fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

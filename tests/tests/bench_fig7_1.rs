@@ -2,7 +2,7 @@
 //! block's effect on energy, and the energy balance.
 
 use std::sync::OnceLock;
-use vsdeha::bench::CaseResult;
+use vsdeha_harness::bench::CaseResult;
 use vsdeha_tests::run_all;
 
 fn runs() -> &'static Vec<CaseResult> {
@@ -14,7 +14,7 @@ fn case(name: &str) -> &'static CaseResult {
     runs().iter().find(|c| c.name == name).expect("case")
 }
 
-fn step(c: &CaseResult, amplitude: f64) -> &vsdeha::bench::metrics::StepMetrics {
+fn step(c: &CaseResult, amplitude: f64) -> &vsdeha_harness::bench::metrics::StepMetrics {
     c.steps
         .iter()
         .find(|s| (s.amplitude_m - amplitude).abs() < 1e-9)

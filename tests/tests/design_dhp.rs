@@ -3,7 +3,7 @@
 //! Tables 6.3–6.5.
 
 use std::path::PathBuf;
-use vsdeha::pump::database::{load_dir, nearest};
+use vsdeha_harness::design::database::{load_dir, nearest};
 use vsdeha_harness::design::requirements::{DesignFile, Pattern};
 use vsdeha_harness::design::{evaluate_candidate, phase1, phase3};
 use vsdeha_tests::{rel, resources};
@@ -184,7 +184,7 @@ fn bench_check() -> vsdeha_harness::design::TableCheck {
     let file = DesignFile::load(&resources().join("design/bench.toml")).unwrap();
     let db = load_dir(&resources().join("pumps/database/bench")).unwrap();
     let losses = vsdeha::motor::losses::LossTables::load(&resources().join("motor")).unwrap();
-    let tables = vsdeha::pump::thesis_tables::BenchTables::load(&resources()).unwrap();
+    let tables = vsdeha_harness::pumps::thesis_tables::BenchTables::load(&resources()).unwrap();
     let r = evaluate_candidate(
         &file,
         &file.candidates[0],
@@ -202,9 +202,9 @@ fn bench_check() -> vsdeha_harness::design::TableCheck {
 #[test]
 fn the_tool_reproduces_the_shipped_bench_maps() {
     let c = bench_check();
-    let shipped = vsdeha::pump::maps::compare_with_thesis(
+    let shipped = vsdeha_harness::pumps::thesis_tables::compare_with_thesis(
         &vsdeha::pump::PumpMaps::read_csv(&resources().join("maps/bench")).unwrap(),
-        &vsdeha::pump::thesis_tables::BenchTables::load(&resources()).unwrap(),
+        &vsdeha_harness::pumps::thesis_tables::BenchTables::load(&resources()).unwrap(),
     );
     assert_eq!(c.table_6_3_and_6_4.selection_agree, shipped.selection_agree);
 }

@@ -3,7 +3,7 @@
 //! misses are `#[ignore]`d tests carrying our numbers.
 
 use std::sync::OnceLock;
-use vsdeha::bench::CaseResult;
+use vsdeha_harness::bench::CaseResult;
 use vsdeha_tests::{
     assert_energy_chain_decreases_and_closes, rel, run_all, stages, with_reduced_drive,
 };

@@ -1,7 +1,7 @@
 //! The VSDEHA of the VSDEHA-versus-EHA comparison (§7.3, Table 7.3, Figure 7.22).
 
 use std::sync::OnceLock;
-use vsdeha::bench::CaseResult;
+use vsdeha_harness::bench::CaseResult;
 use vsdeha_tests::{
     assert_energy_chain_decreases_and_closes, rel, run_all, stages, with_reduced_drive,
 };

@@ -399,7 +399,7 @@ fn unknown_keys_in_any_configuration_are_refused_with_their_line() {
 /// A·v_max = 1.87818e-4 m³/s through its valve.
 #[test]
 fn design_point_as_worked_by_hand() {
-    let duty = vsdeha::sizing::ElevonDuty {
+    let duty = vsdeha_harness::sizing::ElevonDuty {
         peak_hinge_moment_nm: 1000.0,
         margin: 1.5,
         lever_arm_m: 0.1,

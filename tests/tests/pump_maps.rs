@@ -2,10 +2,10 @@
 
 use vsdeha::motor::losses::LossTables;
 use vsdeha::pump::curve::{combination_flow, combination_torque};
-use vsdeha::pump::fit::reconstruct_bench;
-use vsdeha::pump::maps::compare_with_thesis;
-use vsdeha::pump::thesis_tables::BenchTables;
 use vsdeha::pump::PumpMaps;
+use vsdeha_harness::pumps::fit::reconstruct_bench;
+use vsdeha_harness::pumps::thesis_tables::compare_with_thesis;
+use vsdeha_harness::pumps::thesis_tables::BenchTables;
 use vsdeha_tests::resources;
 
 fn shipped(dir: &str) -> PumpMaps {

@@ -158,7 +158,7 @@ fn ratio_definition_pin() {
 /// newton-metres, and the other three are the ones its comment gives.
 #[test]
 fn the_sizing_duty_is_the_ideal_actuators_peak_hinge_moment() {
-    let duty = vsdeha::sizing::ElevonDuty::load(&resources().join("sizing/elevon.toml"))
+    let duty = vsdeha_harness::sizing::ElevonDuty::load(&resources().join("sizing/elevon.toml"))
         .expect("duty loads");
     let ideal = &run_of("ideal").surfaces;
     let (code, peak) = ideal

@@ -4,8 +4,8 @@
 //! hydraulic stage to 1 % of the cylinder's hydraulic energy; the reduced
 //! drive's electrical stage is closed by its own definition and reported as such (`None`).
 
-use vsdeha::bench::{case_config, eha_case_config, BenchActuator, Case};
 use vsdeha::motor::MotorModelKind;
+use vsdeha_harness::bench::{case_config, eha_case_config, BenchActuator, Case};
 use vsdeha_tests::{resources, run_all};
 
 const BOUND: f64 = 1e-3;
@@ -72,14 +72,15 @@ fn the_volumes_integration_term_shrinks_with_the_step() {
     let runs = run_all("bench-fig7-1.toml");
     let c = &runs[0];
     assert!(c.energy.integration_j > 0.1, "{} J", c.energy.integration_j);
-    let mut scenario = vsdeha::bench::Scenario::load(
+    let mut scenario = vsdeha_harness::bench::Scenario::load(
         &vsdeha_tests::resources().join("scenarios/bench-fig7-1.toml"),
     )
     .unwrap();
     let mut unsynchronised = scenario.cases[0].clone();
     unsynchronised.synchronise_stop = Some(false);
     let old =
-        vsdeha::bench::run_case(&resources(), &scenario, &unsynchronised, &mut |_| {}).unwrap();
+        vsdeha_harness::bench::run_case(&resources(), &scenario, &unsynchronised, &mut |_| {})
+            .unwrap();
     assert!(
         old.energy.integration_j > 10.0 * c.energy.integration_j,
         "unsynchronised stops: {} J against {} J",
@@ -90,7 +91,8 @@ fn the_volumes_integration_term_shrinks_with_the_step() {
     case.step_s = Some(2.5e-4);
     scenario.cases = vec![case.clone()];
     let half =
-        vsdeha::bench::run_case(&vsdeha_tests::resources(), &scenario, &case, &mut |_| {}).unwrap();
+        vsdeha_harness::bench::run_case(&vsdeha_tests::resources(), &scenario, &case, &mut |_| {})
+            .unwrap();
     let ratio = half.energy.integration_j / c.energy.integration_j;
     assert!((0.35..0.75).contains(&ratio), "halved step: ×{ratio:.2}");
 }
@@ -147,7 +149,8 @@ fn work_on_the_load_as_measured_at_the_rod() {
     let mut scenario = vsdeha_tests::scenario("bench-fig7-1.toml");
     scenario.output_interval_s = 1e-3;
     for case in &scenario.cases {
-        let c = vsdeha::bench::run_case(&resources(), &scenario, case, &mut |_| {}).unwrap();
+        let c =
+            vsdeha_harness::bench::run_case(&resources(), &scenario, case, &mut |_| {}).unwrap();
         let x = c.columns.iter().position(|n| n == "position_m").unwrap();
         let f = c
             .columns

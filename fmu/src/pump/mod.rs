@@ -1,12 +1,9 @@
 //! Digital hydraulic pump (§5.3.4, §6.1, Ch. 4): fixed gear-pump units on one shaft, their
-//! reconstructed flow and torque curves, the map generator, and the pump-unit state.
+//! flow and torque curves, the units file, and the maps (generated and read). Fitting the
+//! curves to the thesis's tables and the design method's database live with the tools.
 
 pub mod curve;
-pub mod database;
-pub mod fit;
-pub mod gear_loss_model;
 pub mod maps;
-pub mod thesis_tables;
 pub mod units;
 
 pub use curve::UnitCurve;

@@ -3,12 +3,13 @@
 
 use super::requirements::{Candidate, DesignFile, Pattern};
 use super::{cm3, heatmap, phase1, phase3};
+use crate::design::database::{self, DatabaseUnit};
+use crate::pumps::thesis_tables::BenchTables;
+use crate::pumps::thesis_tables::{compare_with_thesis, Agreement};
 use serde::Serialize;
 use std::path::Path;
 use vsdeha::motor::losses::LossTables;
-use vsdeha::pump::database::{self, DatabaseUnit};
-use vsdeha::pump::maps::{compare_with_thesis, Agreement, Criterion, MapSpec};
-use vsdeha::pump::thesis_tables::BenchTables;
+use vsdeha::pump::maps::{Criterion, MapSpec};
 use vsdeha::pump::PumpMaps;
 
 /// One candidate carried through the three phases.

@@ -4,6 +4,8 @@
 //! the FMUs' maps come from (`vsdeha::pump::maps`).
 
 pub mod candidate;
+pub mod database;
+pub mod gear_loss_model;
 pub mod heatmap;
 pub mod phase1;
 pub mod phase3;
@@ -15,13 +17,13 @@ pub use candidate::{
     CandidateResult, Evaluated, TableCheck,
 };
 
+use crate::pumps::thesis_tables::BenchTables;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use requirements::{Candidate, DesignFile};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use vsdeha::pump::maps::Criterion;
-use vsdeha::pump::thesis_tables::BenchTables;
 
 #[derive(Args)]
 pub struct DesignArgs {

@@ -1,15 +1,19 @@
 //! `vsdeha pumps`: the curve reconstruction and the map generator, writing `resources/`.
 
+pub mod fit;
+pub mod thesis_tables;
+
+use crate::design::database::{write_unit, DatabaseUnit};
+use crate::design::gear_loss_model::WilsonLossModel;
 use crate::design::{self, requirements::DesignFile};
+use crate::pumps::fit::reconstruct_bench;
+use crate::pumps::thesis_tables::BenchTables;
 use clap::Args;
 use std::collections::BTreeMap;
 use std::path::Path;
+use thesis_tables::compare_with_thesis;
 use vsdeha::motor::losses::LossTables;
-use vsdeha::pump::database::{write_unit, DatabaseUnit};
-use vsdeha::pump::fit::reconstruct_bench;
-use vsdeha::pump::gear_loss_model::WilsonLossModel;
-use vsdeha::pump::maps::{compare_with_thesis, Criterion, MapSpec};
-use vsdeha::pump::thesis_tables::BenchTables;
+use vsdeha::pump::maps::{Criterion, MapSpec};
 use vsdeha::pump::units::UnitsFile;
 use vsdeha::pump::PumpMaps;
 use vsdeha::{BAR, LPM, RPM};

@@ -13,10 +13,10 @@
 //! torque (kv·ω + kc + kp·p) scaled with displacement and never negative, fitted to the cells
 //! of Table 6.6 that respect T ≥ D·p/2π.
 
-use super::curve::{combination_flow, combination_torque, combination_units, UnitCurve};
 use super::thesis_tables::{BenchTables, Cell};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
+use vsdeha::pump::curve::{combination_flow, combination_torque, combination_units, UnitCurve};
 
 /// Bench unit displacements P1, P2, P3 (§6.1), m³/rev.
 pub const BENCH_DISPLACEMENTS_M3_REV: [f64; 3] = [2.5e-6, 4.0e-6, 6.0e-6];
@@ -50,7 +50,7 @@ pub fn fit_flow(cells: &[Cell], displacements: &[f64]) -> Vec<UnitCurve> {
             a[(r, ia(k, j))] += w;
             a[(r, ia(k, j) + 1)] += 1.0;
         }
-        rhs[r] = c.flow_m3_s / crate::LPM;
+        rhs[r] = c.flow_m3_s / vsdeha::LPM;
     }
     let mut r = cells.len();
     for k in 0..n_units {
@@ -64,11 +64,11 @@ pub fn fit_flow(cells: &[Cell], displacements: &[f64]) -> Vec<UnitCurve> {
         }
     }
     let x = a.svd(true, true).solve(&rhs, 1e-12).expect("least squares");
-    let to_a = crate::LPM / W_SCALE;
+    let to_a = vsdeha::LPM / W_SCALE;
     (0..n_units)
         .map(|k| {
             let av: Vec<f64> = (0..nk).map(|j| x[ia(k, j)] * to_a).collect();
-            let bv: Vec<f64> = (0..nk).map(|j| x[ia(k, j) + 1] * crate::LPM).collect();
+            let bv: Vec<f64> = (0..nk).map(|j| x[ia(k, j) + 1] * vsdeha::LPM).collect();
             // a(0) by linear extrapolation of the first segment
             let a0 = if nk >= 2 {
                 av[0] - (av[1] - av[0]) / (knots[1] - knots[0]) * knots[0]
@@ -199,10 +199,10 @@ pub fn reconstruct_bench(tables: &BenchTables) -> (Vec<UnitCurve>, FitReport) {
         .collect();
     for c in &kept {
         let q = combination_flow(&units, c.mask, c.speed_rad_s, c.pressure_pa);
-        let e = (q - c.flow_m3_s).abs() / crate::LPM;
+        let e = (q - c.flow_m3_s).abs() / vsdeha::LPM;
         flow_sq += e * e;
         flow_max = flow_max.max(e);
-        if c.pressure_pa >= 60.0 * crate::BAR {
+        if c.pressure_pa >= 60.0 * vsdeha::BAR {
             flow_max_hi = flow_max_hi.max(e);
         }
         let t = combination_torque(&units, c.mask, c.speed_rad_s, c.pressure_pa);
@@ -220,8 +220,8 @@ pub fn reconstruct_bench(tables: &BenchTables) -> (Vec<UnitCurve>, FitReport) {
             .iter()
             .map(|c| {
                 [
-                    c.pressure_pa / crate::BAR,
-                    c.flow_m3_s / crate::LPM,
+                    c.pressure_pa / vsdeha::BAR,
+                    c.flow_m3_s / vsdeha::LPM,
                     c.mask as f64,
                 ]
             })

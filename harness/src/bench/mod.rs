@@ -1,9 +1,17 @@
-//! `vsdeha bench`: run a bench scenario, write `timeseries.csv` and `summary.json`.
+//! Bench scenarios (`resources/scenarios/*.toml`): a configuration, a position reference and an
+//! external-load profile as time tables, and cases that vary the configuration; running one
+//! gives a time series and the step metrics of §7.1. `vsdeha bench` runs a scenario and writes
+//! `timeseries.csv` and `summary.json`.
 
 use clap::Args;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use vsdeha::bench::{run_case, CaseResult, Scenario};
+pub mod metrics;
+pub mod scenario;
+
+pub use scenario::{
+    case_config, eha_case_config, run_case, BenchActuator, Case, CaseResult, Scenario,
+};
 
 #[derive(Args)]
 pub struct BenchArgs {

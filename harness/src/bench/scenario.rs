@@ -1,15 +1,15 @@
 //! Scenario files and their runner.
 
 use super::metrics::{step_metrics, StepMetrics};
-use crate::data_file::parse_toml;
-use crate::eha::{Eha, EhaConfig, EhaData};
-use crate::energy::EnergyLedger;
-use crate::motor::MotorModelKind;
-use crate::vsdeha::VsdehaConfig;
-use crate::vsdeha::{RodInput, Vsdeha, VsdehaData};
-use crate::ModelError;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use vsdeha::data_file::parse_toml;
+use vsdeha::eha::{Eha, EhaConfig, EhaData};
+use vsdeha::energy::EnergyLedger;
+use vsdeha::motor::MotorModelKind;
+use vsdeha::vsdeha::VsdehaConfig;
+use vsdeha::vsdeha::{RodInput, Vsdeha, VsdehaData};
+use vsdeha::ModelError;
 
 /// A time table [[t_s, value], …], linear between points; two points at the same time make a
 /// step.
@@ -180,7 +180,7 @@ pub struct CaseResult {
     pub energy_balance_residual: f64,
     pub hydraulic_balance_residual_j: f64,
     /// every stage's residual, a fraction of the energy entering it
-    pub stage_residuals: crate::energy::StageResiduals,
+    pub stage_residuals: vsdeha::energy::StageResiduals,
     pub newton_iterations_max: u32,
     /// Newton solves that hit their iteration cap unconverged (each then retried in halves)
     pub newton_cap_hits: u64,
@@ -229,7 +229,7 @@ trait BenchRun {
     fn ledger(&self) -> EnergyLedger;
     fn newton_iterations_max(&self) -> u32;
     fn newton_retries(&self) -> u64;
-    fn drive(&self) -> &crate::motor::Drive;
+    fn drive(&self) -> &vsdeha::motor::Drive;
 }
 
 /// Both architectures keep the same state fields for what the bench reads.
@@ -257,7 +257,7 @@ macro_rules! bench_run {
             fn newton_retries(&self) -> u64 {
                 self.state.newton_retries
             }
-            fn drive(&self) -> &crate::motor::Drive {
+            fn drive(&self) -> &vsdeha::motor::Drive {
                 &self.state.drive
             }
         }

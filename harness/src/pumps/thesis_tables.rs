@@ -1,9 +1,11 @@
 //! The bench DHP maps as printed in the thesis (Tables 6.3–6.6), read from
 //! `resources/thesis/`. They are reference data for the curve reconstruction and the tests.
 
-use crate::table::read_csv;
-use crate::ModelError;
+use serde::Serialize;
 use std::path::Path;
+use vsdeha::pump::PumpMaps;
+use vsdeha::table::read_csv;
+use vsdeha::ModelError;
 
 /// One table over pressure (bar) rows × flow (L/min) columns.
 #[derive(Debug, Clone)]
@@ -67,10 +69,10 @@ impl BenchTables {
                     continue;
                 }
                 out.push(Cell {
-                    pressure_pa: p_bar * crate::BAR,
-                    flow_m3_s: q_lpm * crate::LPM,
-                    mask: super::curve::thesis_label_to_mask(label),
-                    speed_rad_s: self.speed_rpm.values[i][j] * crate::RPM,
+                    pressure_pa: p_bar * vsdeha::BAR,
+                    flow_m3_s: q_lpm * vsdeha::LPM,
+                    mask: vsdeha::pump::curve::thesis_label_to_mask(label),
+                    speed_rad_s: self.speed_rpm.values[i][j] * vsdeha::RPM,
                     torque_nm: self.torque_nm.values[i][j],
                     efficiency: self.efficiency.values[i][j],
                 });
@@ -99,5 +101,49 @@ impl Cell {
     /// Shaft power T·ω of the printed torque, W.
     pub fn shaft_power_w(&self) -> f64 {
         self.torque_nm * self.speed_rad_s
+    }
+}
+
+/// How a generated map compares with the thesis's Tables 6.3 and 6.4 at their grid.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Agreement {
+    pub cells: usize,
+    pub selection_agree: usize,
+    pub selection_agree_fraction: f64,
+    /// among the cells where the combination agrees, those whose speed is within 5 %
+    pub speed_within_5pct: usize,
+    pub speed_within_5pct_fraction: f64,
+    pub speed_max_relative_error_where_agree: f64,
+}
+
+/// Samples the maps at the thesis grid (20–100 bar × 1–16 L/min).
+pub fn compare_with_thesis(maps: &PumpMaps, tables: &BenchTables) -> Agreement {
+    let (mut cells, mut agree, mut speed_ok, mut worst) = (0, 0, 0, 0.0_f64);
+    for (i, p_bar) in tables.selection.pressures_bar.iter().enumerate() {
+        for (j, q_lpm) in tables.selection.flows_lpm.iter().enumerate() {
+            let label = tables.selection.values[i][j] as u32;
+            if label == 0 {
+                continue;
+            }
+            cells += 1;
+            let (a, b) = maps.cell(p_bar * vsdeha::BAR, q_lpm * vsdeha::LPM);
+            if maps.selection[a][b] as usize == vsdeha::pump::curve::thesis_label_to_mask(label) {
+                agree += 1;
+                let thesis = tables.speed_rpm.values[i][j] * vsdeha::RPM;
+                let rel = (maps.speed_rad_s[a][b] - thesis).abs() / thesis;
+                worst = worst.max(rel);
+                if rel <= 0.05 {
+                    speed_ok += 1;
+                }
+            }
+        }
+    }
+    Agreement {
+        cells,
+        selection_agree: agree,
+        selection_agree_fraction: agree as f64 / cells.max(1) as f64,
+        speed_within_5pct: speed_ok,
+        speed_within_5pct_fraction: speed_ok as f64 / agree.max(1) as f64,
+        speed_max_relative_error_where_agree: worst,
     }
 }

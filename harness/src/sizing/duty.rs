@@ -4,9 +4,9 @@
 //! the load (a third across the valve), the digital cylinder of Table 6.9 scaled to the force at
 //! its lines, the pump-driven flows at the rate limit.
 
-use crate::ModelError;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use vsdeha::ModelError;
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -45,8 +45,8 @@ pub struct DesignPoint {
 
 impl ElevonDuty {
     pub fn load(path: &Path) -> Result<Self, ModelError> {
-        let d: ElevonDuty = crate::data_file::read_toml(path)?;
-        crate::data_file::require_positive(&[
+        let d: ElevonDuty = vsdeha::data_file::read_toml(path)?;
+        vsdeha::data_file::require_positive(&[
             ("peak_hinge_moment_nm", d.peak_hinge_moment_nm),
             ("margin", d.margin),
             ("lever_arm_m", d.lever_arm_m),

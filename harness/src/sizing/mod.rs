@@ -4,6 +4,9 @@
 //! the useful force). The SHA, DHA and DEHA were sized from this duty; the VSDEHA and the EHA
 //! carry the thesis's §7.3 aircraft-class cylinder and pumps, and the check says how they fit.
 
+pub mod duty;
+
+pub use duty::{DesignPoint, ElevonDuty};
 use serde::Serialize;
 use std::path::Path;
 use vsdeha::deha::DehaConfig;
@@ -12,7 +15,6 @@ use vsdeha::eha::EhaConfig;
 use vsdeha::hydraulics::circuit::reversible_flow;
 use vsdeha::pump::UnitCurve;
 use vsdeha::sha::ShaConfig;
-use vsdeha::sizing::{DesignPoint, ElevonDuty};
 use vsdeha::vsdeha::VsdehaConfig;
 
 /// One figure of one architecture against what the duty needs.

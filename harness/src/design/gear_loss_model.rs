@@ -12,9 +12,9 @@
 //! eq. 4.9 and 4.10 — so the model maps onto [`UnitCurve`] without loss: a = D,
 //! b = −C_s·D·Δp/μ, c = C_v·μ·D, d = D·Δp + C_f·D·Δp + T_c.
 
-use super::UnitCurve;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use vsdeha::pump::UnitCurve;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

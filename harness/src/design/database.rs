@@ -3,11 +3,11 @@
 //! torque curves (eq. 4.9–4.10, coefficients per pressure, linear in pressure between them,
 //! eq. 4.11) and where the numbers come from.
 
-use super::UnitCurve;
-use crate::data_file::read_toml;
-use crate::ModelError;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use vsdeha::data_file::read_toml;
+use vsdeha::pump::UnitCurve;
+use vsdeha::ModelError;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
