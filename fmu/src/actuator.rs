@@ -108,39 +108,3 @@ pub trait SurfaceActuator: Send {
         crate::energy::parts::StageResiduals::default()
     }
 }
-
-/// An architecture as a surface actuator is built: its configuration and the data loaded with
-/// it once (curves, maps), its limits, how to build one at rest, and its state (what changes
-/// in time, saved and restored whole). Physics only: the FMI layer composes it with a
-/// variable table.
-pub trait SurfaceArchitecture: SurfaceActuator + Clone + Sized + 'static {
-    type Config: Clone + Send + 'static;
-    type Data: Send + 'static;
-    type State: serde::Serialize + serde::de::DeserializeOwned;
-
-    /// The configuration `config_file` (relative to `resources`) and its data.
-    fn load(
-        resources: &std::path::Path,
-        config_file: &str,
-    ) -> Result<(Self::Config, Self::Data), String>;
-    /// The configuration's `[surface]` table: lever arm, neutral position, limits.
-    fn surface(c: &Self::Config) -> Option<SurfaceKinematics>;
-    /// Rod stroke, m (the surface limits must fit in it).
-    fn stroke_m(c: &Self::Config) -> f64;
-    /// The largest rod force the actuator can ever resist, N (its relief setting or supply on
-    /// the piston).
-    fn max_rod_force_n(c: &Self::Config) -> f64;
-    /// An actuator at rest at rod position `x0_m`, in equilibrium with the rod force `f0_n`,
-    /// on surface kinematics `k`; refuses a configuration that does not validate.
-    fn build(
-        c: Self::Config,
-        data: &Self::Data,
-        k: &SurfaceKinematics,
-        x0_m: f64,
-        f0_n: f64,
-    ) -> Result<Self, String>;
-    fn state(&self) -> Self::State;
-    /// Puts a saved state into an actuator built from the same configuration; refuses one
-    /// that does not fit it, leaving the actuator as it was.
-    fn set_state(&mut self, s: Self::State) -> Result<(), String>;
-}

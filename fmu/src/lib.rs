@@ -5,6 +5,7 @@
 //! architecture with its variable table ([`fmi::surface::ActuatorModel`]) as an FMI 2.0 co-simulation unit. All quantities are SI.
 
 pub mod actuator;
+pub mod architecture;
 pub mod central_supply;
 pub mod control;
 pub mod data_file;

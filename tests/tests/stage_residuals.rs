@@ -26,6 +26,7 @@ fn motor_model(scenario_file: &str, case: &Case) -> MotorModelKind {
                 .motor
                 .model
         }
+        other => panic!("{other:?} has no drive model in these scenarios"),
     }
 }
 
@@ -178,5 +179,48 @@ fn work_on_the_load_as_measured_at_the_rod() {
                 c.name
             );
         }
+    }
+}
+
+/// The bench runs any architecture through the surface-actuator interface: the elevon SHA's
+/// scenario (`bench-sha.toml`), and the same duty on the DHA and the DEHA, each step settles,
+/// every stage of its ledger closes to 1e-3, and the work on the load is the constant 10 kN
+/// times the net travel (+20 mm then −30 mm: −100 J where the rod stops on its reference; the
+/// DHA and DEHA hold within their bands, so the travel is the final position's).
+#[test]
+fn the_bench_runs_the_sha_dha_and_deha() {
+    use vsdeha_harness::bench::{run_case, Scenario};
+    let sha = Scenario::load(&resources().join("scenarios/bench-sha.toml")).unwrap();
+    for (actuator, config) in [
+        (BenchActuator::Sha, "sha/sha.toml"),
+        (BenchActuator::Dha, "dha/dha.toml"),
+        (BenchActuator::Deha, "deha/deha.toml"),
+    ] {
+        let mut s = sha.clone();
+        s.actuator = actuator;
+        s.config = config.into();
+        let c = run_case(&resources(), &s, &s.cases[0], &mut |_| {}).unwrap();
+        assert_eq!(c.steps.len(), 2, "{actuator:?}");
+        for step in &c.steps {
+            assert!(step.settling_time_s.is_some(), "{actuator:?}: {step:?}");
+        }
+        let r = c.stage_residuals;
+        for v in [r.pump_to_cylinder, r.cylinder_to_load]
+            .into_iter()
+            .flatten()
+        {
+            assert!(v.abs() < BOUND, "{actuator:?}: {r:?}");
+        }
+        assert!(
+            c.energy_balance_residual < BOUND,
+            "{actuator:?}: {}",
+            c.energy_balance_residual
+        );
+        let work = c.energies.mechanical_output_j;
+        let travel = c.steps[1].final_position_m - 0.05;
+        assert!(
+            (work - 1.0e4 * travel).abs() < 0.5 && (travel + 0.01).abs() < 5e-4,
+            "{actuator:?}: {work} J on the load, 10 kN × {travel} m"
+        );
     }
 }

@@ -593,15 +593,33 @@ impl SurfaceActuator for Deha {
     }
 }
 
-impl crate::actuator::SurfaceArchitecture for Deha {
+impl crate::architecture::SurfaceArchitecture for Deha {
     type Config = DehaConfig;
     type Data = DehaData;
     type State = DehaState;
 
-    fn load(resources: &Path, config_file: &str) -> Result<(DehaConfig, DehaData), String> {
-        let config = DehaConfig::load(&resources.join(config_file)).map_err(|e| e.to_string())?;
-        let data = DehaData::load(&config, resources).map_err(|e| e.to_string())?;
-        Ok((config, data))
+    fn read_config(path: &Path) -> Result<DehaConfig, String> {
+        DehaConfig::load(path).map_err(|e| e.to_string())
+    }
+
+    fn load_data(c: &DehaConfig, resources: &Path) -> Result<DehaData, String> {
+        DehaData::load(c, resources).map_err(|e| e.to_string())
+    }
+
+    fn sample_period_s(&self) -> f64 {
+        self.config.control.sample_period_s
+    }
+
+    fn ledger(&self) -> Option<EnergyLedger> {
+        Some(self.state.energy)
+    }
+
+    fn solve_stats(&self) -> SolveStats {
+        self.state.solve
+    }
+
+    fn drive(&self) -> Option<&crate::motor::Drive> {
+        Some(&self.state.drive)
     }
 
     fn surface(c: &DehaConfig) -> Option<SurfaceKinematics> {

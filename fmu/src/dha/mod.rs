@@ -411,14 +411,29 @@ impl SurfaceActuator for Dha {
     }
 }
 
-impl crate::actuator::SurfaceArchitecture for Dha {
+impl crate::architecture::SurfaceArchitecture for Dha {
     type Config = DhaConfig;
     type Data = ();
     type State = DhaState;
 
-    fn load(resources: &Path, config_file: &str) -> Result<(DhaConfig, ()), String> {
-        let config = DhaConfig::load(&resources.join(config_file)).map_err(|e| e.to_string())?;
-        Ok((config, ()))
+    fn read_config(path: &Path) -> Result<DhaConfig, String> {
+        DhaConfig::load(path).map_err(|e| e.to_string())
+    }
+
+    fn load_data(_: &DhaConfig, _: &Path) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn sample_period_s(&self) -> f64 {
+        self.config.control.sample_period_s
+    }
+
+    fn ledger(&self) -> Option<EnergyLedger> {
+        Some(self.state.energy)
+    }
+
+    fn solve_stats(&self) -> SolveStats {
+        self.state.solve
     }
 
     fn surface(c: &DhaConfig) -> Option<SurfaceKinematics> {

@@ -449,15 +449,44 @@ impl SurfaceActuator for Eha {
     }
 }
 
-impl crate::actuator::SurfaceArchitecture for Eha {
+impl crate::architecture::SurfaceArchitecture for Eha {
     type Config = EhaConfig;
     type Data = EhaData;
     type State = EhaState;
 
-    fn load(resources: &Path, config_file: &str) -> Result<(EhaConfig, EhaData), String> {
-        let config = EhaConfig::load(&resources.join(config_file)).map_err(|e| e.to_string())?;
-        let data = EhaData::load(&config, resources).map_err(|e| e.to_string())?;
-        Ok((config, data))
+    fn read_config(path: &Path) -> Result<EhaConfig, String> {
+        EhaConfig::load(path).map_err(|e| e.to_string())
+    }
+
+    fn load_data(c: &EhaConfig, resources: &Path) -> Result<EhaData, String> {
+        EhaData::load(c, resources).map_err(|e| e.to_string())
+    }
+
+    fn sample_period_s(&self) -> f64 {
+        self.config.control.sample_period_s
+    }
+
+    fn ledger(&self) -> Option<EnergyLedger> {
+        Some(self.state.energy)
+    }
+
+    fn solve_stats(&self) -> crate::energy::SolveStats {
+        crate::energy::SolveStats {
+            newton_iterations_max: self.state.newton_iterations_max,
+            newton_retries: self.state.newton_retries,
+        }
+    }
+
+    fn drive(&self) -> Option<&crate::motor::Drive> {
+        Some(&self.state.drive)
+    }
+
+    fn signal_names(&self) -> Vec<String> {
+        Eha::signal_names(self)
+    }
+
+    fn signal_values(&self, out: &mut Vec<f64>) {
+        Eha::signal_values(self, out)
     }
 
     fn surface(c: &EhaConfig) -> Option<SurfaceKinematics> {

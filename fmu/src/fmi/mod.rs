@@ -5,7 +5,7 @@
 //! - [`table`]: a model's own variables declared once, each row with where its value lives.
 //! - [`surface`]: the surface-actuator interface all actuator FMUs share, over an
 //!   architecture's table ([`surface::ActuatorModel`]) and physics
-//!   ([`crate::actuator::SurfaceArchitecture`]); each architecture's table is its folder's
+//!   ([`crate::architecture::SurfaceArchitecture`]); each architecture's table is its folder's
 //!   `fmu.rs`.
 //! - [`pump_driven`]: rows the pump-driven architectures share.
 //! - [`instance`]: the instance state machine of the standard, checking every call (as the

@@ -16,7 +16,8 @@ use super::model::{
     Causality::*, FmuModel, ModelInfo, ModelKind, SetOutcome, UnitDef, VarType, Variable,
 };
 use super::table::{Access, Row};
-use crate::actuator::{RodInput, SurfaceActuator, SurfaceArchitecture, SurfaceKinematics};
+use crate::actuator::{RodInput, SurfaceActuator, SurfaceKinematics};
+use crate::architecture::SurfaceArchitecture;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 

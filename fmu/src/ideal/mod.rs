@@ -144,14 +144,13 @@ impl SurfaceActuator for IdealActuator {
     }
 }
 
-impl crate::actuator::SurfaceArchitecture for IdealActuator {
+impl crate::architecture::SurfaceArchitecture for IdealActuator {
     type Config = IdealConfig;
     type Data = ();
     type State = IdealState;
 
-    fn load(resources: &Path, config_file: &str) -> Result<(IdealConfig, ()), String> {
-        let path = resources.join(config_file);
-        let config: IdealConfig = crate::data_file::read_toml(&path).map_err(|e| e.to_string())?;
+    fn read_config(path: &Path) -> Result<IdealConfig, String> {
+        let config: IdealConfig = crate::data_file::read_toml(path).map_err(|e| e.to_string())?;
         crate::data_file::require_positive(&[
             ("bandwidth_rad_s", config.bandwidth_rad_s),
             ("rate_limit_rad_s", config.rate_limit_rad_s),
@@ -166,7 +165,15 @@ impl crate::actuator::SurfaceArchitecture for IdealActuator {
                 path.display()
             ));
         }
-        Ok((config, ()))
+        Ok(config)
+    }
+
+    fn load_data(_: &IdealConfig, _: &Path) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn sample_period_s(&self) -> f64 {
+        self.params.step_s
     }
 
     fn surface(c: &IdealConfig) -> Option<SurfaceKinematics> {

@@ -319,14 +319,68 @@ impl SurfaceActuator for Sha {
     }
 }
 
-impl crate::actuator::SurfaceArchitecture for Sha {
+impl crate::architecture::SurfaceArchitecture for Sha {
     type Config = ShaConfig;
     type Data = ();
     type State = ShaState;
 
-    fn load(resources: &Path, config_file: &str) -> Result<(ShaConfig, ()), String> {
-        let config = ShaConfig::load(&resources.join(config_file)).map_err(|e| e.to_string())?;
-        Ok((config, ()))
+    fn read_config(path: &Path) -> Result<ShaConfig, String> {
+        ShaConfig::load(path).map_err(|e| e.to_string())
+    }
+
+    fn load_data(_: &ShaConfig, _: &Path) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn sample_period_s(&self) -> f64 {
+        self.config.control.sample_period_s
+    }
+
+    fn ledger(&self) -> Option<EnergyLedger> {
+        Some(self.state.energy)
+    }
+
+    fn solve_stats(&self) -> SolveStats {
+        self.state.solve
+    }
+
+    fn signal_names(&self) -> Vec<String> {
+        [
+            "time_s",
+            "position_m",
+            "velocity_m_s",
+            "pressure_a_pa",
+            "pressure_b_pa",
+            "spool_position",
+            "supply_flow_m3_s",
+            "line_power_w",
+            "electrical_power_w",
+            "energy_electrical_j",
+            "energy_hydraulic_input_j",
+            "energy_cylinder_hydraulic_j",
+            "energy_cylinder_mechanical_j",
+        ]
+        .map(String::from)
+        .to_vec()
+    }
+
+    fn signal_values(&self, out: &mut Vec<f64>) {
+        let (s, e) = (&self.state, self.energies());
+        out.extend([
+            s.time_s,
+            s.circuit.position_m,
+            s.circuit.velocity_m_s,
+            s.circuit.pressures_pa[A],
+            s.circuit.pressures_pa[B],
+            s.spool.position,
+            s.supply_flow_m3_s,
+            s.line_power_w,
+            s.electrical_power_w,
+            e.electrical_j,
+            e.hydraulic_input_j,
+            s.energy.cylinder_hydraulic_j,
+            s.energy.cylinder_mechanical_j,
+        ]);
     }
 
     fn surface(c: &ShaConfig) -> Option<SurfaceKinematics> {

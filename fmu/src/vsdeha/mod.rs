@@ -390,32 +390,60 @@ pub fn set_pump_set(config: &mut VsdehaConfig, k: usize) {
     config.pump.maps_dir = PUMP_SETS[k].1.to_string();
 }
 
-impl crate::actuator::SurfaceArchitecture for Vsdeha {
+impl crate::architecture::SurfaceArchitecture for Vsdeha {
     type Config = VsdehaConfig;
     /// the data of every pump set, loaded once
     type Data = Vec<VsdehaData>;
     type State = VsdehaState;
 
-    fn load(
-        resources: &Path,
-        config_file: &str,
-    ) -> Result<(VsdehaConfig, Vec<VsdehaData>), String> {
-        let path = resources.join(config_file);
-        let config = VsdehaConfig::load(&path).map_err(|e| e.to_string())?;
+    /// A configuration flying one of [`PUMP_SETS`].
+    fn read_config(path: &Path) -> Result<VsdehaConfig, String> {
+        let config = VsdehaConfig::load(path).map_err(|e| e.to_string())?;
         if pump_set(&config).is_none() {
             return Err(format!(
                 "{}: pump.units and pump.maps_dir must be one of the FMU's pump configurations ({PUMP_SETS:?})",
                 path.display()
             ));
         }
-        let data = (0..PUMP_SETS.len())
+        Ok(config)
+    }
+
+    /// The data of every pump set, so a parameter can change the set.
+    fn load_data(config: &VsdehaConfig, resources: &Path) -> Result<Vec<VsdehaData>, String> {
+        (0..PUMP_SETS.len())
             .map(|k| {
                 let mut c = config.clone();
                 set_pump_set(&mut c, k);
                 VsdehaData::load(&c, resources).map_err(|e| e.to_string())
             })
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok((config, data))
+            .collect()
+    }
+
+    fn sample_period_s(&self) -> f64 {
+        self.config.control.sample_period_s
+    }
+
+    fn ledger(&self) -> Option<EnergyLedger> {
+        Some(self.state.energy)
+    }
+
+    fn solve_stats(&self) -> crate::energy::SolveStats {
+        crate::energy::SolveStats {
+            newton_iterations_max: self.state.newton_iterations_max,
+            newton_retries: self.state.newton_retries,
+        }
+    }
+
+    fn drive(&self) -> Option<&Drive> {
+        Some(&self.state.drive)
+    }
+
+    fn signal_names(&self) -> Vec<String> {
+        Vsdeha::signal_names(self)
+    }
+
+    fn signal_values(&self, out: &mut Vec<f64>) {
+        Vsdeha::signal_values(self, out)
     }
 
     fn surface(c: &VsdehaConfig) -> Option<crate::actuator::SurfaceKinematics> {

@@ -178,5 +178,10 @@ fn print_table(results: &[CaseResult]) {
             e.cylinder_mechanical_j,
             r.energy_balance_residual
         );
+        let c = &r.energies;
+        println!(
+            "  as every architecture reports them, J: electrical (or its equivalent) {:.1}  hydraulic input {:.1}  work on the load {:.1}",
+            c.electrical_j, c.hydraulic_input_j, c.mechanical_output_j
+        );
     }
 }

@@ -3,12 +3,17 @@
 use super::metrics::{step_metrics, StepMetrics};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use vsdeha::actuator::{RodInput, SurfaceKinematics};
+use vsdeha::architecture::SurfaceArchitecture;
 use vsdeha::data_file::parse_toml;
-use vsdeha::eha::{Eha, EhaConfig, EhaData};
+use vsdeha::deha::Deha;
+use vsdeha::dha::Dha;
+use vsdeha::eha::{Eha, EhaConfig};
 use vsdeha::energy::EnergyLedger;
 use vsdeha::motor::MotorModelKind;
+use vsdeha::sha::Sha;
+use vsdeha::vsdeha::Vsdeha;
 use vsdeha::vsdeha::VsdehaConfig;
-use vsdeha::vsdeha::{RodInput, Vsdeha, VsdehaData};
 use vsdeha::ModelError;
 
 /// A time table [[t_s, value], …], linear between points; two points at the same time make a
@@ -73,6 +78,9 @@ pub enum BenchActuator {
     #[default]
     Vsdeha,
     Eha,
+    Sha,
+    Dha,
+    Deha,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -134,17 +142,28 @@ impl Scenario {
             }
             Ok(())
         };
-        if self.actuator == BenchActuator::Eha {
+        if self.actuator != BenchActuator::Vsdeha {
             for c in &self.cases {
                 let vsdeha_only = [
                     ("assistive_load", c.assistive_load.is_some()),
-                    ("speed_reference_filter", c.speed_reference_filter.is_some()),
                     ("suction_pressure_pa", c.suction_pressure_pa.is_some()),
+                    ("synchronise_stop", c.synchronise_stop.is_some()),
                 ];
                 if let Some((key, _)) = vsdeha_only.iter().find(|(_, set)| *set) {
                     return Err(format!(
-                        "case '{}': '{key}' is a VSDEHA setting; the EHA has none",
-                        c.name
+                        "case '{}': '{key}' is a VSDEHA setting; the {:?} has none",
+                        c.name, self.actuator
+                    ));
+                }
+                let motor_keys = [
+                    ("motor_model", c.motor_model.is_some()),
+                    ("speed_reference_filter", c.speed_reference_filter.is_some()),
+                ];
+                let has_motor = matches!(self.actuator, BenchActuator::Eha | BenchActuator::Deha);
+                if let Some((key, _)) = motor_keys.iter().find(|(_, set)| *set && !has_motor) {
+                    return Err(format!(
+                        "case '{}': '{key}' is a motor setting; the {:?} has no motor",
+                        c.name, self.actuator
                     ));
                 }
             }
@@ -177,6 +196,12 @@ pub struct CaseResult {
     pub steps: Vec<StepMetrics>,
     pub ramps: Vec<RampMetrics>,
     pub energy: EnergyLedger,
+    /// the energies every architecture reports alike (electrical or its equivalent, hydraulic
+    /// input, work on the load, balance residual)
+    #[serde(skip)]
+    pub energies: vsdeha::actuator::ActuatorEnergies,
+    /// the whole balance's residual, a fraction of the electrical input (of the hydraulic input
+    /// for an actuator fed from lines, which has no drive)
     pub energy_balance_residual: f64,
     pub hydraulic_balance_residual_j: f64,
     /// every stage's residual, a fraction of the energy entering it
@@ -220,52 +245,6 @@ pub fn case_config(
     Ok(cfg)
 }
 
-/// What the bench runner needs of an actuator.
-trait BenchRun {
-    fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String>;
-    fn signal_names(&self) -> Vec<String>;
-    fn signal_values(&self, out: &mut Vec<f64>);
-    fn position_m(&self) -> f64;
-    fn ledger(&self) -> EnergyLedger;
-    fn newton_iterations_max(&self) -> u32;
-    fn newton_retries(&self) -> u64;
-    fn drive(&self) -> &vsdeha::motor::Drive;
-}
-
-/// Both architectures keep the same state fields for what the bench reads.
-macro_rules! bench_run {
-    ($t:ty) => {
-        impl BenchRun for $t {
-            fn advance(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
-                <$t>::advance(self, dt, input)
-            }
-            fn signal_names(&self) -> Vec<String> {
-                <$t>::signal_names(self)
-            }
-            fn signal_values(&self, out: &mut Vec<f64>) {
-                <$t>::signal_values(self, out)
-            }
-            fn position_m(&self) -> f64 {
-                self.state.position_m
-            }
-            fn ledger(&self) -> EnergyLedger {
-                self.state.energy
-            }
-            fn newton_iterations_max(&self) -> u32 {
-                self.state.newton_iterations_max
-            }
-            fn newton_retries(&self) -> u64 {
-                self.state.newton_retries
-            }
-            fn drive(&self) -> &vsdeha::motor::Drive {
-                &self.state.drive
-            }
-        }
-    };
-}
-bench_run!(Vsdeha);
-bench_run!(Eha);
-
 /// The EHA configuration of one case (motor model and step; the rest is the VSDEHA's).
 pub fn eha_case_config(
     resources: &Path,
@@ -307,30 +286,81 @@ pub fn run_case(
     case: &Case,
     progress: &mut dyn FnMut(f64),
 ) -> Result<CaseResult, ModelError> {
-    let x0 = case
-        .initial_position_m
-        .unwrap_or(scenario.initial_position_m);
-    let f0 = table_value(&scenario.load.force_n, 0.0) + scenario.load.stiffness_n_m * x0;
+    let path = resources.join(&scenario.config);
     match scenario.actuator {
         BenchActuator::Vsdeha => {
             let cfg = case_config(resources, scenario, case)?;
-            let data = VsdehaData::load(&cfg, resources)?;
-            let chunk = cfg.control.sample_period_s;
-            let act = Vsdeha::new_loaded(cfg, &data, x0, f0);
-            simulate(act, scenario, case, chunk, progress)
+            build_and_run::<Vsdeha>(cfg, resources, scenario, case, progress)
         }
         BenchActuator::Eha => {
             let cfg = eha_case_config(resources, scenario, case)?;
-            let data = EhaData::load(&cfg, resources)?;
-            let chunk = cfg.control.sample_period_s;
-            let act = Eha::new(cfg, &data, x0, f0);
-            simulate(act, scenario, case, chunk, progress)
+            build_and_run::<Eha>(cfg, resources, scenario, case, progress)
+        }
+        BenchActuator::Sha => {
+            let mut cfg = Sha::read_config(&path).map_err(ModelError::Invalid)?;
+            if let Some(h) = case.step_s {
+                cfg.step_s = h;
+            }
+            build_and_run::<Sha>(cfg, resources, scenario, case, progress)
+        }
+        BenchActuator::Dha => {
+            let mut cfg = Dha::read_config(&path).map_err(ModelError::Invalid)?;
+            if let Some(h) = case.step_s {
+                cfg.step_s = h;
+            }
+            build_and_run::<Dha>(cfg, resources, scenario, case, progress)
+        }
+        BenchActuator::Deha => {
+            let mut cfg = Deha::read_config(&path).map_err(ModelError::Invalid)?;
+            if let Some(h) = case.step_s {
+                cfg.step_s = h;
+            }
+            if let Some(m) = case.motor_model {
+                cfg.motor.model = m;
+            }
+            if let Some(f) = case.speed_reference_filter {
+                cfg.motor.speed_reference_filter = f;
+            }
+            build_and_run::<Deha>(cfg, resources, scenario, case, progress)
         }
     }
 }
 
+/// Builds architecture `A` from a case's configuration, at rest at the case's start against
+/// its load, and runs the case on it.
+fn build_and_run<A: SurfaceArchitecture>(
+    cfg: A::Config,
+    resources: &Path,
+    scenario: &Scenario,
+    case: &Case,
+    progress: &mut dyn FnMut(f64),
+) -> Result<CaseResult, ModelError> {
+    let x0 = case
+        .initial_position_m
+        .unwrap_or(scenario.initial_position_m);
+    let f0 = table_value(&scenario.load.force_n, 0.0) + scenario.load.stiffness_n_m * x0;
+    let data = A::load_data(&cfg, resources).map_err(ModelError::Invalid)?;
+    // on the bench the rod is driven directly: no surface, no lever arm
+    let bench = SurfaceKinematics {
+        lever_arm_m: 1.0,
+        neutral_position_m: x0,
+        min_deflection_rad: -1.0,
+        max_deflection_rad: 1.0,
+    };
+    let act = A::build(cfg, &data, &bench, x0, f0)
+        .map_err(|m| ModelError::Invalid(format!("case '{}': {m}", case.name)))?;
+    if act.ledger().is_none() {
+        return Err(ModelError::Invalid(format!(
+            "case '{}': the bench measures energies, and this actuator books none",
+            case.name
+        )));
+    }
+    let chunk = act.sample_period_s();
+    simulate(act, scenario, case, chunk, progress)
+}
+
 /// Runs the case on `act` in chunks of one control sample and measures it.
-fn simulate<A: BenchRun>(
+fn simulate<A: SurfaceArchitecture>(
     mut act: A,
     scenario: &Scenario,
     case: &Case,
@@ -366,7 +396,7 @@ fn simulate<A: BenchRun>(
                 &act,
                 &mut rows,
                 input.position_reference_m,
-                input.external_force_n + input.load_stiffness_n_m * act.position_m(),
+                input.external_force_n + input.load_stiffness_n_m * act.rod_position_m(),
             );
         }
         act.advance(chunk, &input).map_err(ModelError::Invalid)?;
@@ -406,17 +436,23 @@ fn simulate<A: BenchRun>(
             }
         })
         .collect();
-    let energy = act.ledger();
+    let energy = act.ledger().unwrap_or_default();
+    let energies = act.energies();
     Ok(CaseResult {
         name: case.name.clone(),
         steps,
         ramps,
         energy,
-        energy_balance_residual: energy.relative_residual(),
+        energies,
+        energy_balance_residual: if energy.electrical_j().abs() > 0.0 {
+            energy.relative_residual()
+        } else {
+            energies.balance_residual_j.abs() / energies.hydraulic_input_j.abs().max(1e-300)
+        },
         hydraulic_balance_residual_j: energy.hydraulic_residual_j(),
-        stage_residuals: energy.stage_residuals(Some(act.drive())),
-        newton_iterations_max: act.newton_iterations_max(),
-        newton_cap_hits: act.newton_retries(),
+        stage_residuals: energy.stage_residuals(act.drive()),
+        newton_iterations_max: act.solve_stats().newton_iterations_max,
+        newton_cap_hits: act.solve_stats().newton_retries,
         columns: cols,
         rows,
     })
