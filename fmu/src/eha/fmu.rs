@@ -26,8 +26,8 @@ impl ActuatorModel for EhaModel {
     #[rustfmt::skip]
     fn table() -> Vec<Row<EhaConfig, Eha>> {
         let mut rows = vec![
-            Row::real_output("pressure_a", 30, "Pa", "pressure of line A, the side that extends the rod", |a: &Eha| a.state.pressure_a_pa).display("bar"),
-            Row::real_output("pressure_b", 31, "Pa", "pressure of line B, the side that retracts the rod", |a: &Eha| a.state.pressure_b_pa).display("bar"),
+            Row::real_output("pressure_a", 30, "Pa", "pressure of line A, the side that extends the rod", |a: &Eha| a.state.circuit.pressures_pa[0]).display("bar"),
+            Row::real_output("pressure_b", 31, "Pa", "pressure of line B, the side that retracts the rod", |a: &Eha| a.state.circuit.pressures_pa[1]).display("bar"),
             Row::real_output("pump_speed", 32, "rad/s", "shaft speed of motor and pump, positive extends", |a: &Eha| a.speed_rad_s()).display("rpm"),
             Row::real_output("pump_speed_command", 33, "rad/s", "speed command from the pump's flow map", |a: &Eha| a.state.speed_command_rad_s).display("rpm"),
             Row::real_output("pump_flow", 34, "m3/s", "pump delivery from line B to line A", |a: &Eha| a.state.pump_flow_m3_s).display("L/min"),
@@ -35,7 +35,7 @@ impl ActuatorModel for EhaModel {
             Row::real_output("flow_demand", 36, "m3/s", "flow demand of the PI position controller, extending positive", |a: &Eha| a.state.flow_demand_m3_s).display("L/min"),
             Row::real_output("energy_shaft", 37, "J", "cumulative shaft energy (eq. 7.2)", |a: &Eha| a.state.energy.shaft_j()),
             Row::real_output("energy_cylinder_hydraulic", 38, "J", "cumulative hydraulic input of the cylinder (eq. 7.4)", |a: &Eha| a.state.energy.cylinder_hydraulic_j),
-            Row::integer_output("newton_retries", 100, "hydraulic steps whose Newton solve did not converge at first and were retried in halves", |a: &Eha| saturating_i32(a.state.newton_retries)),
+            Row::integer_output("newton_retries", 100, "hydraulic steps whose Newton solve did not converge at first and were retried in halves", |a: &Eha| saturating_i32(a.state.solve.newton_retries)),
         ];
         rows.extend(parameters(
             |c: &mut EhaConfig| &mut c.control.position,

@@ -10,7 +10,7 @@ pub mod fmu;
 use crate::actuator::{ActuatorEnergies, RodInput, SurfaceActuator, SurfaceKinematics};
 use crate::control::position_controller::{PositionController, PositionControllerParams};
 use crate::energy::category::RELIEF_OR_LEAK;
-use crate::energy::EnergyLedger;
+use crate::energy::{advance_booked, EnergyLedger, SolveStats};
 use crate::hydraulics::check_valve::CheckValve;
 use crate::hydraulics::circuit::{
     reversible_speed, Chamber, Circuit, CircuitState, Element, NodeVolume, Operating, PumpSource,
@@ -138,13 +138,8 @@ impl EhaData {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EhaState {
     pub time_s: f64,
-    pub position_m: f64,
-    pub velocity_m_s: f64,
-    pub friction: LuGre,
-    /// line A, the extend side
-    pub pressure_a_pa: f64,
-    /// line B, the retract side
-    pub pressure_b_pa: f64,
+    /// node pressures (line A, the extend side; line B, the retract side), rod and friction
+    pub circuit: CircuitState,
     pub drive: Drive,
     pub controller: PositionController,
     pub next_control_s: f64,
@@ -155,8 +150,7 @@ pub struct EhaState {
     pub electrical_power_w: f64,
     pub energy: EnergyLedger,
     pub initial_stored_j: f64,
-    pub newton_iterations_max: u32,
-    pub newton_retries: u64,
+    pub solve: SolveStats,
 }
 
 #[derive(Debug, Clone)]
@@ -243,13 +237,17 @@ impl Eha {
         } else {
             pb = (p_r * cyl.area_extend_m2 - f0_n) / cyl.area_retract_m2;
         }
+        let mut pressures_pa = [0.0; MAX_NODES];
+        pressures_pa[A] = pa;
+        pressures_pa[B] = pb;
         let state = EhaState {
             time_s: 0.0,
-            position_m: x0_m,
-            velocity_m_s: 0.0,
-            friction: LuGre::default(),
-            pressure_a_pa: pa,
-            pressure_b_pa: pb,
+            circuit: CircuitState {
+                pressures_pa,
+                position_m: x0_m,
+                velocity_m_s: 0.0,
+                friction: LuGre::default(),
+            },
             drive: Drive::new(config.motor.model, &data.motor, 0.0),
             controller: PositionController::default(),
             next_control_s: 0.0,
@@ -260,8 +258,7 @@ impl Eha {
             electrical_power_w: 0.0,
             energy: EnergyLedger::default(),
             initial_stored_j: 0.0,
-            newton_iterations_max: 0,
-            newton_retries: 0,
+            solve: SolveStats::default(),
         };
         let mut eha = Eha {
             circuit: compose(&config),
@@ -269,21 +266,8 @@ impl Eha {
             unit: data.unit.clone(),
             state,
         };
-        eha.state.initial_stored_j = eha.circuit.compression_energy(&eha.circuit_state());
+        eha.state.initial_stored_j = eha.circuit.compression_energy(&eha.state.circuit);
         eha
-    }
-
-    fn circuit_state(&self) -> CircuitState {
-        let s = &self.state;
-        let mut pressures_pa = [0.0; MAX_NODES];
-        pressures_pa[A] = s.pressure_a_pa;
-        pressures_pa[B] = s.pressure_b_pa;
-        CircuitState {
-            pressures_pa,
-            position_m: s.position_m,
-            velocity_m_s: s.velocity_m_s,
-            friction: s.friction,
-        }
     }
 
     /// PI on the position error, flow gain, then the speed at which the pump delivers that
@@ -295,13 +279,13 @@ impl Eha {
             &c.position,
             c.sample_period_s,
             input.position_reference_m,
-            s.position_m,
+            s.circuit.position_m,
         );
         s.flow_demand_m3_s = demand.flow_m3_s;
         let omega = reversible_speed(
             &self.unit,
             demand.flow_m3_s,
-            s.pressure_a_pa - s.pressure_b_pa,
+            s.circuit.pressures_pa[A] - s.circuit.pressures_pa[B],
         );
         let max = self.config.pump.max_speed_rad_s;
         s.speed_command_rad_s = omega.clamp(-max, max);
@@ -322,9 +306,7 @@ impl Eha {
         s.electrical_power_w = out.electrical_power_w;
         let omega = out.speed_rad_s;
         let t0 = s.time_s;
-        let mut cs = self.circuit_state();
         let (circuit, units) = (&self.circuit, std::slice::from_ref(&self.unit));
-        let s = &mut self.state;
         let op = Operating {
             omega_rad_s: omega,
             units,
@@ -332,27 +314,22 @@ impl Eha {
             spools: &[],
             input,
         };
-        let (e, stats, flow, torque) = (
-            &mut s.energy,
-            &mut s.newton_iterations_max,
-            &mut s.pump_flow_m3_s,
-            &mut s.pump_torque_nm,
-        );
-        let mass = circuit.cylinder.mass_kg;
-        let mut book = |dt: f64, c: &CircuitState, forces: [f64; 3], iterations: u32, num| {
-            *stats = (*stats).max(iterations);
-            let w = circuit.powers(&op, c);
+        let (flow, torque) = (&mut s.pump_flow_m3_s, &mut s.pump_torque_nm);
+        let mut after = |_: f64, w: &crate::hydraulics::circuit::Powers| {
             *flow = w.pump_flow_m3_s[0];
             *torque = w.pump_torque_nm;
-            e.book_circuit_step(dt, &w, forces, c.velocity_m_s, mass, num);
         };
-        let result = circuit.advance(t0, dt, &op, &mut cs, &mut s.newton_retries, &mut book, 0);
-        s.pressure_a_pa = cs.pressures_pa[A];
-        s.pressure_b_pa = cs.pressures_pa[B];
-        s.position_m = cs.position_m;
-        s.velocity_m_s = cs.velocity_m_s;
-        s.friction = cs.friction;
-        s.energy.compression_stored_change_j = circuit.compression_energy(&cs) - s.initial_stored_j;
+        let result = advance_booked(
+            circuit,
+            t0,
+            dt,
+            &op,
+            &mut s.circuit,
+            &mut s.energy,
+            &mut s.solve,
+            s.initial_stored_j,
+            &mut after,
+        );
         s.energy.drive = *s.drive.energy();
         result?;
         s.time_s = t0 + dt;
@@ -404,10 +381,10 @@ impl Eha {
         let e = &s.energy;
         out.extend_from_slice(&[
             s.time_s,
-            s.position_m,
-            s.velocity_m_s,
-            s.pressure_a_pa,
-            s.pressure_b_pa,
+            s.circuit.position_m,
+            s.circuit.velocity_m_s,
+            s.circuit.pressures_pa[A],
+            s.circuit.pressures_pa[B],
             self.speed_rad_s(),
             s.speed_command_rad_s,
             s.flow_demand_m3_s,
@@ -432,10 +409,10 @@ impl SurfaceActuator for Eha {
         self.state.next_control_s = t;
     }
     fn rod_position_m(&self) -> f64 {
-        self.state.position_m
+        self.state.circuit.position_m
     }
     fn rod_velocity_m_s(&self) -> f64 {
-        self.state.velocity_m_s
+        self.state.circuit.velocity_m_s
     }
     fn electrical_power_w(&self) -> f64 {
         self.state.electrical_power_w
@@ -470,11 +447,8 @@ impl crate::architecture::SurfaceArchitecture for Eha {
         Some(self.state.energy)
     }
 
-    fn solve_stats(&self) -> crate::energy::SolveStats {
-        crate::energy::SolveStats {
-            newton_iterations_max: self.state.newton_iterations_max,
-            newton_retries: self.state.newton_retries,
-        }
+    fn solve_stats(&self) -> SolveStats {
+        self.state.solve
     }
 
     fn drive(&self) -> Option<&crate::motor::Drive> {
@@ -518,16 +492,9 @@ impl crate::architecture::SurfaceArchitecture for Eha {
     }
 
     fn set_state(&mut self, state: EhaState) -> Result<(), String> {
-        let finite = [
-            state.time_s,
-            state.position_m,
-            state.velocity_m_s,
-            state.pressure_a_pa,
-            state.pressure_b_pa,
-            state.next_control_s,
-        ]
-        .iter()
-        .all(|v| v.is_finite());
+        let finite = state.circuit.is_finite(B + 1)
+            && state.time_s.is_finite()
+            && state.next_control_s.is_finite();
         if !finite {
             return Err("corrupt state: values not finite".into());
         }
