@@ -48,7 +48,9 @@ fn halving_the_steps_barely_moves_the_energies() {
         ] {
             assert!(rel(x, y) < 0.01, "{name}: {x} J vs {y} J");
         }
-        assert!((reference.state.position_m - variant.state.position_m).abs() < 1e-4);
+        assert!(
+            (reference.state.circuit.position_m - variant.state.circuit.position_m).abs() < 1e-4
+        );
     }
 }
 
@@ -69,14 +71,14 @@ fn locked_cylinder_holds_its_load_with_the_pump_idle() {
         assert_eq!(a.active_units(), 0);
     }
     assert!(
-        (a.state.position_m - 0.1).abs() < 1e-4,
+        (a.state.circuit.position_m - 0.1).abs() < 1e-4,
         "drift {} m",
-        a.state.position_m - 0.1
+        a.state.circuit.position_m - 0.1
     );
     // the load sits on the closed extend side: p·A ≈ 10 kN + return pressure on the other side
     let c = &a.config.cylinder;
-    let force = a.state.extend_pressure_pa * c.area_extend_m2
-        - a.state.retract_pressure_pa * c.area_retract_m2;
+    let force = a.state.extend_pressure_pa() * c.area_extend_m2
+        - a.state.retract_pressure_pa() * c.area_retract_m2;
     assert!(
         (force - 1.0e4).abs() < 1.5e3,
         "hydraulic force {force} N (friction takes the rest)"
@@ -112,8 +114,8 @@ fn communication_step_does_not_change_the_trajectory() {
         }
     }
     assert_eq!(
-        one.state.position_m.to_bits(),
-        ten.state.position_m.to_bits()
+        one.state.circuit.position_m.to_bits(),
+        ten.state.circuit.position_m.to_bits()
     );
     assert_eq!(one.state.energy, ten.state.energy);
 }
@@ -140,12 +142,12 @@ fn assistive_load_never_runs_away_through_the_normal_return() {
     let mut fastest: f64 = 0.0;
     for _ in 0..300 {
         a.advance(1e-3, &step).unwrap();
-        fastest = fastest.max(a.state.velocity_m_s.abs());
+        fastest = fastest.max(a.state.circuit.velocity_m_s.abs());
     }
     assert!(fastest < 0.1, "rod ran at {fastest} m/s");
     assert!(
-        (a.state.position_m - 0.0495).abs() < 5e-4,
+        (a.state.circuit.position_m - 0.0495).abs() < 5e-4,
         "ends at {}",
-        a.state.position_m
+        a.state.circuit.position_m
     );
 }

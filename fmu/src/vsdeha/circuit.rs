@@ -4,13 +4,13 @@
 //! its energy ledger.
 
 use super::*;
+use crate::energy::advance_booked;
 use crate::energy::category::{CONTROL_VALVES as LEDGER_MANIFOLD, PUMP_VALVE as LEDGER_PUMP_VALVE};
 use crate::energy::category::{
     RELIEF_OR_LEAK as LEDGER_RELIEF_OR_LEAK, UNIT_CHECK as LEDGER_UNIT_CHECK,
 };
 use crate::hydraulics::circuit::{
-    Chamber, Circuit, CircuitState, Element, NodeVolume, Operating, PumpSource, Restriction,
-    Terminal, MAX_NODES,
+    Chamber, Circuit, Element, NodeVolume, Operating, Powers, PumpSource, Restriction, Terminal,
 };
 
 /// Indices of the manifold valves.
@@ -114,25 +114,8 @@ pub(super) fn compose(config: &VsdehaConfig, n: usize) -> Circuit {
 }
 
 impl Vsdeha {
-    /// The circuit's view of the state: node pressures in the composition's order.
-    fn circuit_state(&self) -> CircuitState {
-        let s = &self.state;
-        let n = self.n_units();
-        let mut pressures_pa = [0.0; MAX_NODES];
-        pressures_pa[..n].copy_from_slice(&s.unit_pressure_pa);
-        pressures_pa[n] = s.supply_pressure_pa;
-        pressures_pa[n + 1] = s.extend_pressure_pa;
-        pressures_pa[n + 2] = s.retract_pressure_pa;
-        CircuitState {
-            pressures_pa,
-            position_m: s.position_m,
-            velocity_m_s: s.velocity_m_s,
-            friction: s.friction,
-        }
-    }
-
     pub(super) fn compression_energy(&self) -> f64 {
-        self.circuit.compression_energy(&self.circuit_state())
+        self.circuit.compression_energy(&self.state.circuit)
     }
 
     /// Implicit hydraulic–mechanical step at shaft speed `omega`, with its energy booked after
@@ -143,7 +126,6 @@ impl Vsdeha {
         omega: f64,
         input: &RodInput,
     ) -> Result<(), String> {
-        let mut cs = self.circuit_state();
         let n = self.n_units();
         let (circuit, units) = (&self.circuit, &self.units);
         let s = &mut self.state;
@@ -155,44 +137,22 @@ impl Vsdeha {
             spools: &[],
             input,
         };
-        let (e, stats, unit_flow, torque) = (
-            &mut s.energy,
-            (
-                &mut s.newton_iterations_max,
-                &mut s.newton_iterations_total,
-                &mut s.steps_total,
-            ),
-            &mut s.unit_flow_m3_s,
-            &mut s.pump_torque_nm,
-        );
-        let mass = circuit.cylinder.mass_kg;
-        let mut book = |dt: f64, c: &CircuitState, forces: [f64; 3], iterations: u32, num| {
-            *stats.0 = (*stats.0).max(iterations);
-            *stats.1 += iterations as u64;
-            *stats.2 += 1;
-            let w = circuit.powers(&op, c);
+        let (unit_flow, torque) = (&mut s.unit_flow_m3_s, &mut s.pump_torque_nm);
+        let mut after = |_: f64, w: &Powers| {
             unit_flow.copy_from_slice(&w.pump_flow_m3_s[..n]);
             *torque = w.pump_torque_nm;
-            e.book_circuit_step(dt, &w, forces, c.velocity_m_s, mass, num);
         };
-        let result = circuit.advance(
+        let result = advance_booked(
+            circuit,
             s.time_s,
             dt,
             &op,
-            &mut cs,
-            &mut s.newton_retries,
-            &mut book,
-            0,
+            &mut s.circuit,
+            &mut s.energy,
+            &mut s.solve,
+            s.initial_stored_j,
+            &mut after,
         );
-        // the state at the end of the last accepted (sub-)step
-        s.unit_pressure_pa.copy_from_slice(&cs.pressures_pa[..n]);
-        s.supply_pressure_pa = cs.pressures_pa[n];
-        s.extend_pressure_pa = cs.pressures_pa[n + 1];
-        s.retract_pressure_pa = cs.pressures_pa[n + 2];
-        s.position_m = cs.position_m;
-        s.velocity_m_s = cs.velocity_m_s;
-        s.friction = cs.friction;
-        s.energy.compression_stored_change_j = circuit.compression_energy(&cs) - s.initial_stored_j;
         s.energy.drive = *s.drive.energy();
         result
     }

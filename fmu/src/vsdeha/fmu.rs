@@ -46,9 +46,9 @@ impl ActuatorModel for VsdehaModel {
     fn table() -> Vec<Row<VsdehaConfig, Vsdeha>> {
         let valve = |k: usize| move |a: &Vsdeha| a.state.manifold_command[k];
         let mut rows = vec![
-            Row::real_output("pressure_extend", 14, "Pa", "pressure of the chamber side that extends the rod", |a: &Vsdeha| a.state.extend_pressure_pa).display("bar"),
-            Row::real_output("pressure_retract", 15, "Pa", "pressure of the chamber side that retracts the rod", |a: &Vsdeha| a.state.retract_pressure_pa).display("bar"),
-            Row::real_output("pressure_supply", 16, "Pa", "supply line pressure after the unit check valves", |a: &Vsdeha| a.state.supply_pressure_pa).display("bar"),
+            Row::real_output("pressure_extend", 14, "Pa", "pressure of the chamber side that extends the rod", |a: &Vsdeha| a.state.extend_pressure_pa()).display("bar"),
+            Row::real_output("pressure_retract", 15, "Pa", "pressure of the chamber side that retracts the rod", |a: &Vsdeha| a.state.retract_pressure_pa()).display("bar"),
+            Row::real_output("pressure_supply", 16, "Pa", "supply line pressure after the unit check valves", |a: &Vsdeha| a.state.supply_pressure_pa()).display("bar"),
             Row::real_output("pump_speed", 17, "rad/s", "shaft speed of the motor and pump units", |a: &Vsdeha| a.speed_rad_s()).display("rpm"),
             Row::real_output("pump_speed_command", 18, "rad/s", "speed command from the speed map", |a: &Vsdeha| a.state.speed_command_rad_s).display("rpm"),
             Row::real_output("pump_torque", 19, "N.m", "shaft torque of the pump units", |a: &Vsdeha| a.state.pump_torque_nm),
@@ -65,7 +65,7 @@ impl ActuatorModel for VsdehaModel {
             Row::boolean_output("valve_brake_extend", 204, "extend side brake (throttled) return valve commanded open", valve(4)),
             Row::boolean_output("valve_brake_retract", 205, "retract side brake (throttled) return valve commanded open", valve(5)),
             Row::boolean_output("assistive_load", 206, "assistive-load block output (thesis 5.5.4)", |a: &Vsdeha| a.state.assistive),
-            Row::integer_output("newton_retries", 101, "hydraulic steps whose Newton solve did not converge at first and were retried in halves", |a: &Vsdeha| saturating_i32(a.state.newton_retries)),
+            Row::integer_output("newton_retries", 101, "hydraulic steps whose Newton solve did not converge at first and were retried in halves", |a: &Vsdeha| saturating_i32(a.state.solve.newton_retries)),
             Row::boolean_output("locker", 207, "locker engaged: position error within its tolerance (thesis 5.5.6)", |a: &Vsdeha| a.locked()),
             Row::integer_parameter("pump_configuration", 400, "0: bench units 2.5/4/6 cm3/rev (thesis 6.1); 1: units 3/6 cm3/rev (thesis 7.3); 2: units 1.2/4/11 cm3/rev, the elevon pump of the Ch. 4 method (design-dhp)", |c: &VsdehaConfig| pump_set(c).unwrap_or(0) as i32, |c: &mut VsdehaConfig, k| set_pump_set(c, k.max(0) as usize)).range(0.0, (PUMP_SETS.len() - 1) as f64),
         ];

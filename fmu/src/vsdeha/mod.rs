@@ -17,7 +17,8 @@ use crate::control::position_controller::{FlowDemand, PositionController};
 use crate::control::pump_unit_selector;
 use crate::control::valve_selector::{ManifoldCommand, ValveSelector};
 use crate::control::Direction;
-use crate::energy::EnergyLedger;
+use crate::energy::{EnergyLedger, SolveStats};
+use crate::hydraulics::circuit::{CircuitState, MAX_NODES};
 use crate::hydraulics::friction::LuGre;
 use crate::hydraulics::seat_valve::SeatValve;
 use crate::motor::{Drive, MotorParams};
@@ -36,13 +37,9 @@ pub use crate::actuator::RodInput;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct VsdehaState {
     pub time_s: f64,
-    pub position_m: f64,
-    pub velocity_m_s: f64,
-    pub friction: LuGre,
-    pub unit_pressure_pa: Vec<f64>,
-    pub supply_pressure_pa: f64,
-    pub extend_pressure_pa: f64,
-    pub retract_pressure_pa: f64,
+    /// node pressures (one outlet per pump unit, the supply line, the extend side, the retract
+    /// side: [`circuit`]'s order), rod and friction
+    pub circuit: CircuitState,
     pub pump_valves: Vec<SeatValve>,
     pub manifold_valves: Vec<SeatValve>,
     pub drive: Drive,
@@ -65,12 +62,33 @@ pub struct VsdehaState {
     pub energy: EnergyLedger,
     /// compression energy at the start, J
     pub initial_stored_j: f64,
-    pub newton_iterations_max: u32,
-    pub newton_iterations_total: u64,
-    pub steps_total: u64,
-    /// hydraulic steps whose Newton solve did not converge and were retried as two halves
-    #[serde(default)]
-    pub newton_retries: u64,
+    pub solve: SolveStats,
+}
+
+impl VsdehaState {
+    fn units(&self) -> usize {
+        self.pump_valves.len()
+    }
+
+    /// The pump units' outlet pressures, Pa.
+    pub fn unit_pressures_pa(&self) -> &[f64] {
+        &self.circuit.pressures_pa[..self.units()]
+    }
+
+    /// The supply line's pressure after the unit check valves, Pa.
+    pub fn supply_pressure_pa(&self) -> f64 {
+        self.circuit.pressures_pa[self.units()]
+    }
+
+    /// The pressure of the chamber side that extends the rod, Pa.
+    pub fn extend_pressure_pa(&self) -> f64 {
+        self.circuit.pressures_pa[self.units() + 1]
+    }
+
+    /// The pressure of the chamber side that retracts the rod, Pa.
+    pub fn retract_pressure_pa(&self) -> f64 {
+        self.circuit.pressures_pa[self.units() + 2]
+    }
 }
 
 /// The actuator: fixed data plus state.
@@ -120,10 +138,12 @@ impl Vsdeha {
         let mut v = Self::new(config, data, initial_position_m);
         let (p_t, c) = (v.config.return_pressure_pa, v.config.cylinder);
         if initial_force_n >= 0.0 {
-            v.state.extend_pressure_pa =
+            let k = v.state.units() + 1;
+            v.state.circuit.pressures_pa[k] =
                 (initial_force_n + p_t * c.area_retract_m2) / c.area_extend_m2;
         } else {
-            v.state.retract_pressure_pa =
+            let k = v.state.units() + 2;
+            v.state.circuit.pressures_pa[k] =
                 (p_t * c.area_extend_m2 - initial_force_n) / c.area_retract_m2;
         }
         v.state.initial_stored_j = v.compression_energy();
@@ -136,15 +156,17 @@ impl Vsdeha {
         let p_t = config.return_pressure_pa;
         let idle = config.pump.idle_speed_rad_s;
         let c = &config.control;
+        // every node (the units' outlets, the supply line, both sides) at return pressure
+        let mut pressures_pa = [0.0; MAX_NODES];
+        pressures_pa[..n + 3].fill(p_t);
         let mut state = VsdehaState {
             time_s: 0.0,
-            position_m: initial_position_m,
-            velocity_m_s: 0.0,
-            friction: LuGre::default(),
-            unit_pressure_pa: vec![p_t; n],
-            supply_pressure_pa: p_t,
-            extend_pressure_pa: p_t,
-            retract_pressure_pa: p_t,
+            circuit: CircuitState {
+                pressures_pa,
+                position_m: initial_position_m,
+                velocity_m_s: 0.0,
+                friction: LuGre::default(),
+            },
             pump_valves: vec![SeatValve::new(config.pump_valve); n],
             manifold_valves: vec![SeatValve::new(config.manifold.valve); 6],
             drive: Drive::new(config.motor.model, &data.motor, idle),
@@ -164,10 +186,7 @@ impl Vsdeha {
             electrical_power_w: 0.0,
             energy: EnergyLedger::default(),
             initial_stored_j: 0.0,
-            newton_iterations_max: 0,
-            newton_iterations_total: 0,
-            steps_total: 0,
-            newton_retries: 0,
+            solve: SolveStats::default(),
         };
         if config.control.synchronise_stop {
             state.manifold_delay.stop_delay_s =
@@ -198,12 +217,12 @@ impl Vsdeha {
             &cfg.control.position,
             cfg.control.sample_period_s,
             input.position_reference_m,
-            s.position_m,
+            s.circuit.position_m,
         );
         s.demand = (demand.flow_m3_s, demand.locked);
         // the maps' pressure axis is the units' differential, outlet minus suction: the loaded
         // chamber's pressure less a pressurised suction (equal on the atmospheric bench)
-        let system_pressure = (s.extend_pressure_pa.max(s.retract_pressure_pa)
+        let system_pressure = (s.extend_pressure_pa().max(s.retract_pressure_pa())
             - cfg.pump.suction_pressure_pa)
             .max(0.0);
         let idle = cfg.pump.idle_speed_rad_s;
@@ -228,8 +247,8 @@ impl Vsdeha {
         // assistive-load block; the locker resets it — once the valves are back at hold: while
         // dT_min still keeps a move's valves open, dropping the flag would open the unthrottled
         // return under the very load that made it assistive
-        let external_load = s.extend_pressure_pa * cfg.cylinder.area_extend_m2
-            - s.retract_pressure_pa * cfg.cylinder.area_retract_m2;
+        let external_load = s.extend_pressure_pa() * cfg.cylinder.area_extend_m2
+            - s.retract_pressure_pa() * cfg.cylinder.area_retract_m2;
         // the block's inputs are recorded at every sample, the locker's band included (its
         // dead-zone rules fire there); inside the band the locker's reset has the last word,
         // so the inference runs only where its answer is used
@@ -250,10 +269,11 @@ impl Vsdeha {
         // backwards into the supply line when a move starts
         if cfg.control.supply_pressure_gate {
             for (valve, chamber) in [
-                (SUPPLY_EXT, s.extend_pressure_pa),
-                (SUPPLY_RET, s.retract_pressure_pa),
+                (SUPPLY_EXT, s.extend_pressure_pa()),
+                (SUPPLY_RET, s.retract_pressure_pa()),
             ] {
-                if manifold[valve] && !s.manifold_command[valve] && s.supply_pressure_pa < chamber {
+                if manifold[valve] && !s.manifold_command[valve] && s.supply_pressure_pa() < chamber
+                {
                     manifold[valve] = false;
                 }
             }
@@ -346,10 +366,10 @@ impl crate::actuator::SurfaceActuator for Vsdeha {
         self.state.next_control_s = t;
     }
     fn rod_position_m(&self) -> f64 {
-        self.state.position_m
+        self.state.circuit.position_m
     }
     fn rod_velocity_m_s(&self) -> f64 {
-        self.state.velocity_m_s
+        self.state.circuit.velocity_m_s
     }
     fn electrical_power_w(&self) -> f64 {
         self.state.electrical_power_w
@@ -427,11 +447,8 @@ impl crate::architecture::SurfaceArchitecture for Vsdeha {
         Some(self.state.energy)
     }
 
-    fn solve_stats(&self) -> crate::energy::SolveStats {
-        crate::energy::SolveStats {
-            newton_iterations_max: self.state.newton_iterations_max,
-            newton_retries: self.state.newton_retries,
-        }
+    fn solve_stats(&self) -> SolveStats {
+        self.state.solve
     }
 
     fn drive(&self) -> Option<&Drive> {
@@ -477,9 +494,8 @@ impl crate::architecture::SurfaceArchitecture for Vsdeha {
     }
 
     fn set_state(&mut self, state: VsdehaState) -> Result<(), String> {
-        let n = self.state.unit_pressure_pa.len();
-        if state.unit_pressure_pa.len() != n
-            || state.pump_valves.len() != n
+        let n = self.state.pump_valves.len();
+        if state.pump_valves.len() != n
             || state.unit_flow_m3_s.len() != n
             || state.manifold_valves.len() != self.state.manifold_valves.len()
             || state.pump_delay.channels() != n
@@ -487,7 +503,7 @@ impl crate::architecture::SurfaceArchitecture for Vsdeha {
         {
             return Err("the state belongs to another pump configuration".into());
         }
-        if !(state.time_s.is_finite() && state.position_m.is_finite()) {
+        if !(state.time_s.is_finite() && state.circuit.is_finite(n + 3)) {
             return Err("corrupt state: time or position not finite".into());
         }
         self.state = state;
@@ -521,7 +537,7 @@ mod tests {
                 load_stiffness_n_m: 0.0,
             };
             v.control(&input);
-            let chamber = v.state.extend_pressure_pa;
+            let chamber = v.state.extend_pressure_pa();
             let q = v.state.demand.0.abs();
             let expected = pump_unit_selector::select(
                 &v.maps,

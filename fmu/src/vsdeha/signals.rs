@@ -58,13 +58,13 @@ impl Vsdeha {
         let s = &self.state;
         out.extend_from_slice(&[
             s.time_s,
-            s.position_m,
-            s.velocity_m_s,
-            s.extend_pressure_pa,
-            s.retract_pressure_pa,
-            s.supply_pressure_pa,
+            s.circuit.position_m,
+            s.circuit.velocity_m_s,
+            s.extend_pressure_pa(),
+            s.retract_pressure_pa(),
+            s.supply_pressure_pa(),
         ]);
-        out.extend_from_slice(&s.unit_pressure_pa);
+        out.extend_from_slice(s.unit_pressures_pa());
         out.extend_from_slice(&s.unit_flow_m3_s);
         out.extend_from_slice(&[
             self.speed_rad_s(),
