@@ -4,7 +4,7 @@
 //! reference, the others while it moves forward and backward — under compression, tension and
 //! no load. With the old reading (the flow demand in cm³/min) rules 9 and 12–15 never fired.
 
-use vsdeha::control::assistive_load::{firing_strengths, infer, RULES, THRESHOLD};
+use vsdeha::vsdeha::control::assistive_load::{firing_strengths, infer, RULES, THRESHOLD};
 use vsdeha::vsdeha::{RodInput, Vsdeha, VsdehaData};
 use vsdeha_tests::{config, resources};
 

@@ -1,32 +1,7 @@
-//! Control strategy (§5.5, Figure 5.8): position error → P(I) → flow demand → pump-unit
-//! selector → valve selector → assistive-load block → valve delay control → valves, with the
-//! locker resetting the loop inside its tolerance.
+//! The position controller every pump-driven architecture shares (§5.5.1): P(I) on the position
+//! error, a flow gain, and the locker that resets the loop inside its tolerance. The rest of
+//! the VSDEHA's control chain (Figure 5.8) is the VSDEHA's own (`vsdeha::control`).
 
-pub mod assistive_load;
-pub mod delay_control;
 pub mod position_controller;
-pub mod pump_unit_selector;
-pub mod valve_selector;
 
 pub use position_controller::PositionController;
-
-/// Direction of motion asked of the cylinder.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-pub enum Direction {
-    #[default]
-    Hold,
-    Extend,
-    Retract,
-}
-
-impl Direction {
-    pub fn from_flow(q: f64) -> Self {
-        if q > 0.0 {
-            Direction::Extend
-        } else if q < 0.0 {
-            Direction::Retract
-        } else {
-            Direction::Hold
-        }
-    }
-}

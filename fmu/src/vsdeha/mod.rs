@@ -8,15 +8,11 @@
 
 mod circuit;
 pub mod config;
+pub mod control;
 pub mod fmu;
 mod signals;
 
-use crate::control::assistive_load;
-use crate::control::delay_control::{self, DelayControl};
 use crate::control::position_controller::{FlowDemand, PositionController};
-use crate::control::pump_unit_selector;
-use crate::control::valve_selector::{ManifoldCommand, ValveSelector};
-use crate::control::Direction;
 use crate::energy::{EnergyLedger, SolveStats};
 use crate::hydraulics::circuit::{CircuitState, MAX_NODES};
 use crate::hydraulics::friction::LuGre;
@@ -24,6 +20,11 @@ use crate::hydraulics::seat_valve::SeatValve;
 use crate::motor::{Drive, MotorParams};
 use crate::pump::curve::combination_speed;
 use crate::pump::{PumpMaps, UnitCurve};
+use crate::vsdeha::control::assistive_load;
+use crate::vsdeha::control::delay_control::{self, DelayControl};
+use crate::vsdeha::control::pump_unit_selector;
+use crate::vsdeha::control::valve_selector::{ManifoldCommand, ValveSelector};
+use crate::vsdeha::control::Direction;
 use crate::ModelError;
 use circuit::{SUPPLY_EXT, SUPPLY_RET};
 pub use config::VsdehaConfig;
@@ -38,7 +39,7 @@ pub use crate::actuator::RodInput;
 pub struct VsdehaState {
     pub time_s: f64,
     /// node pressures (one outlet per pump unit, the supply line, the extend side, the retract
-    /// side: [`circuit`]'s order), rod and friction
+    /// side: the composition's order), rod and friction
     pub circuit: CircuitState,
     pub pump_valves: Vec<SeatValve>,
     pub manifold_valves: Vec<SeatValve>,

@@ -297,24 +297,15 @@ pub fn run_case(
             build_and_run::<Eha>(cfg, resources, scenario, case, progress)
         }
         BenchActuator::Sha => {
-            let mut cfg = Sha::read_config(&path).map_err(ModelError::Invalid)?;
-            if let Some(h) = case.step_s {
-                cfg.step_s = h;
-            }
+            let cfg = with_step::<Sha>(&path, case, |c| &mut c.step_s)?;
             build_and_run::<Sha>(cfg, resources, scenario, case, progress)
         }
         BenchActuator::Dha => {
-            let mut cfg = Dha::read_config(&path).map_err(ModelError::Invalid)?;
-            if let Some(h) = case.step_s {
-                cfg.step_s = h;
-            }
+            let cfg = with_step::<Dha>(&path, case, |c| &mut c.step_s)?;
             build_and_run::<Dha>(cfg, resources, scenario, case, progress)
         }
         BenchActuator::Deha => {
-            let mut cfg = Deha::read_config(&path).map_err(ModelError::Invalid)?;
-            if let Some(h) = case.step_s {
-                cfg.step_s = h;
-            }
+            let mut cfg = with_step::<Deha>(&path, case, |c| &mut c.step_s)?;
             if let Some(m) = case.motor_model {
                 cfg.motor.model = m;
             }
@@ -324,6 +315,19 @@ pub fn run_case(
             build_and_run::<Deha>(cfg, resources, scenario, case, progress)
         }
     }
+}
+
+/// Architecture `A`'s configuration file with the case's internal step, if it sets one.
+fn with_step<A: SurfaceArchitecture>(
+    path: &Path,
+    case: &Case,
+    step: fn(&mut A::Config) -> &mut f64,
+) -> Result<A::Config, ModelError> {
+    let mut cfg = A::read_config(path).map_err(ModelError::Invalid)?;
+    if let Some(h) = case.step_s {
+        *step(&mut cfg) = h;
+    }
+    Ok(cfg)
 }
 
 /// Builds architecture `A` from a case's configuration, at rest at the case's start against
