@@ -42,9 +42,6 @@ pub struct RodInput {
     pub load_stiffness_n_m: f64,
 }
 
-/// Runs an advance of `dt` as internal steps of exactly `h`, a length that is not a whole
-/// number of them ending with one shorter step. Ten advances of 1 ms therefore run the very
-/// same internal steps as one of 10 ms.
 /// A configuration's `[surface]` table, which an FMU needs, or an error naming the file.
 pub fn surface_table(
     surface: Option<SurfaceKinematics>,
@@ -53,6 +50,9 @@ pub fn surface_table(
     surface.ok_or_else(|| format!("{}: no [surface] table", path.display()))
 }
 
+/// Runs an advance of `dt` as internal steps of exactly `h`, a length that is not a whole
+/// number of them ending with one shorter step. Ten advances of 1 ms therefore run the very
+/// same internal steps as one of 10 ms.
 pub fn in_internal_steps(
     dt: f64,
     h: f64,
@@ -87,6 +87,19 @@ pub struct ActuatorEnergies {
     pub mechanical_output_j: f64,
     /// input less outputs, losses and stored energy: the numerics' error
     pub balance_residual_j: f64,
+}
+
+impl ActuatorEnergies {
+    /// The balance residual as a fraction of the energy entering the actuator, the larger of
+    /// its electrical input (or equivalent) and its hydraulic input (0 when nothing entered).
+    pub fn relative_residual(&self) -> f64 {
+        let entering = self.electrical_j.abs().max(self.hydraulic_input_j.abs());
+        if entering > 0.0 {
+            self.balance_residual_j.abs() / entering
+        } else {
+            0.0
+        }
+    }
 }
 
 /// A linear actuator as the surface sees it, whatever its architecture: it follows a rod

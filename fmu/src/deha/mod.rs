@@ -632,8 +632,7 @@ impl crate::architecture::SurfaceArchitecture for Deha {
 
     /// The chamber reliefs on the larger side.
     fn max_rod_force_n(c: &DehaConfig) -> f64 {
-        let p = c.cylinder.params();
-        c.chamber_relief.opening_pressure_pa * p.area_extend_m2.max(p.area_retract_m2)
+        c.chamber_relief.opening_pressure_pa * c.cylinder.params().larger_area_m2()
     }
 
     fn build(

@@ -473,7 +473,7 @@ impl crate::architecture::SurfaceArchitecture for Eha {
 
     /// The cross-port relief on the larger side.
     fn max_rod_force_n(c: &EhaConfig) -> f64 {
-        c.relief.opening_pressure_pa * c.cylinder.area_extend_m2.max(c.cylinder.area_retract_m2)
+        c.relief.opening_pressure_pa * c.cylinder.larger_area_m2()
     }
 
     fn build(

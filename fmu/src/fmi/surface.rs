@@ -255,6 +255,15 @@ pub fn info_of<M: ActuatorModel>() -> &'static ModelInfo {
     info
 }
 
+/// A variable type's place in the lookup index.
+fn type_code(t: VarType) -> u8 {
+    match t {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+    }
+}
+
 /// Saved FMU state of a [`SurfaceFmu`].
 #[derive(Serialize, Deserialize)]
 struct Saved<S> {
@@ -271,9 +280,12 @@ pub struct SurfaceFmu<M: ActuatorModel> {
     /// the configuration the parameters in force describe
     effective: ConfigOf<M>,
     data: DataOf<M>,
-    kinematics: SurfaceKinematics,
     rows: Vec<Row<ConfigOf<M>, M::Architecture>>,
+    /// the common variables, then the table's rows in their order
     variables: Vec<Variable>,
+    /// (value reference, type, index into `variables`), sorted: a get or set finds its
+    /// variable by binary search, every output on every step
+    index: Vec<(u32, u8, usize)>,
     /// the Real outputs, checked finite after every step
     real_outputs: Vec<(u32, &'static str)>,
     defaults: Parameters,
@@ -288,12 +300,10 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
     pub fn load(resources: &Path) -> Result<Self, String> {
         let config_file = M::RESOURCES[0];
         let (config, data) = M::Architecture::load(resources, config_file)?;
-        let kinematics = M::Architecture::surface(&config).ok_or_else(|| {
-            format!(
-                "{}: no [surface] table",
-                resources.join(config_file).display()
-            )
-        })?;
+        let kinematics = crate::actuator::surface_table(
+            M::Architecture::surface(&config),
+            &resources.join(config_file),
+        )?;
         let hinge_limit = M::Architecture::max_rod_force_n(&config) * LEVER_ARM_MAX_M;
         let mut variables = common_variables(&kinematics, hinge_limit);
         let rows = M::table();
@@ -302,6 +312,12 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
             None => r.variable,
         }));
         let defaults = Parameters::from_starts(&variables);
+        let mut index: Vec<(u32, u8, usize)> = variables
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (v.value_reference, type_code(v.var_type), k))
+            .collect();
+        index.sort_unstable();
         let real_outputs = variables
             .iter()
             .filter(|v| v.causality == Output && v.var_type == VarType::Real)
@@ -311,9 +327,9 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
             effective: config.clone(),
             config,
             data,
-            kinematics,
             rows,
             variables,
+            index,
             real_outputs,
             parameters: defaults.clone(),
             defaults,
@@ -329,16 +345,6 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
     /// As a boxed FMU model (the registry's constructor).
     pub fn boxed(resources: &Path) -> Result<Box<dyn FmuModel>, String> {
         Ok(Box::new(Self::load(resources)?))
-    }
-
-    /// The configuration's lever arm, neutral position and limits.
-    pub fn file_kinematics(&self) -> SurfaceKinematics {
-        self.kinematics
-    }
-
-    /// The configuration the parameters in force describe.
-    pub fn effective_config(&self) -> &ConfigOf<M> {
-        &self.effective
     }
 
     /// Writes every parameter of the table into a copy of the file's configuration.
@@ -394,19 +400,26 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
         }
     }
 
-    fn variable(&self, vr: u32, t: VarType) -> Option<&Variable> {
-        self.variables
-            .iter()
-            .find(|v| v.value_reference == vr && v.var_type == t)
+    /// The index into `variables` of reference `vr` and type `t`.
+    fn position(&self, vr: u32, t: VarType) -> Option<usize> {
+        let key = (vr, type_code(t));
+        self.index
+            .binary_search_by_key(&key, |&(r, c, _)| (r, c))
+            .ok()
+            .map(|i| self.index[i].2)
     }
 
-    /// The own output row of reference `vr` and type `t`.
+    fn variable(&self, vr: u32, t: VarType) -> Option<&Variable> {
+        self.position(vr, t).map(|k| &self.variables[k])
+    }
+
+    /// The own output row of reference `vr` and type `t` (the rows follow the common
+    /// variables in `variables`).
     fn output_row(&self, vr: u32, t: VarType) -> Option<&Row<ConfigOf<M>, M::Architecture>> {
-        self.rows.iter().find(|r| {
-            r.variable.value_reference == vr
-                && r.variable.var_type == t
-                && r.variable.causality == Output
-        })
+        let common = self.variables.len() - self.rows.len();
+        let k = self.position(vr, t)?.checked_sub(common)?;
+        let row = &self.rows[k];
+        (row.variable.causality == Output).then_some(row)
     }
 
     /// Checks the declared range; the command is then clamped to the surface limits and the

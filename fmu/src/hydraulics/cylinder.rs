@@ -24,6 +24,11 @@ pub struct CylinderParams {
 }
 
 impl CylinderParams {
+    /// The larger of the two sides, m²: what a relief setting holds the rod with at most.
+    pub fn larger_area_m2(&self) -> f64 {
+        self.area_extend_m2.max(self.area_retract_m2)
+    }
+
     /// Table 6.9 areas joined in pairs: extend A + C, retract B + D.
     pub fn bench_joined_pairs() -> Self {
         CylinderParams {

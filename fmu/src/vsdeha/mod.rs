@@ -474,8 +474,7 @@ impl crate::architecture::SurfaceArchitecture for Vsdeha {
 
     /// The chamber reliefs on the larger side.
     fn max_rod_force_n(c: &VsdehaConfig) -> f64 {
-        let area = c.cylinder.area_extend_m2.max(c.cylinder.area_retract_m2);
-        c.manifold.chamber_relief.opening_pressure_pa * area
+        c.manifold.chamber_relief.opening_pressure_pa * c.cylinder.larger_area_m2()
     }
 
     fn build(

@@ -200,8 +200,8 @@ pub struct CaseResult {
     /// input, work on the load, balance residual)
     #[serde(skip)]
     pub energies: vsdeha::actuator::ActuatorEnergies,
-    /// the whole balance's residual, a fraction of the electrical input (of the hydraulic input
-    /// for an actuator fed from lines, which has no drive)
+    /// the whole balance's residual, a fraction of the energy entering
+    /// ([`vsdeha::actuator::ActuatorEnergies::relative_residual`])
     pub energy_balance_residual: f64,
     pub hydraulic_balance_residual_j: f64,
     /// every stage's residual, a fraction of the energy entering it
@@ -225,12 +225,7 @@ pub fn case_config(
     if let Some(on) = case.assistive_load {
         cfg.control.assistive_load_enabled = on;
     }
-    if let Some(m) = case.motor_model {
-        cfg.motor.model = m;
-    }
-    if let Some(f) = case.speed_reference_filter {
-        cfg.motor.speed_reference_filter = f;
-    }
+    motor_case(case, &mut cfg.motor);
     if let Some(h) = case.step_s {
         cfg.step_s = h;
     }
@@ -245,32 +240,15 @@ pub fn case_config(
     Ok(cfg)
 }
 
-/// The EHA configuration of one case (motor model and step; the rest is the VSDEHA's).
+/// The EHA configuration of one case (motor model and step; the VSDEHA's own keys are refused
+/// by [`Scenario`]'s check).
 pub fn eha_case_config(
     resources: &Path,
     scenario: &Scenario,
     case: &Case,
 ) -> Result<EhaConfig, ModelError> {
     let mut cfg = EhaConfig::load(&resources.join(&scenario.config))?;
-    // the VSDEHA's own keys would do nothing here: refuse them rather than ignore them
-    for (key, set) in [
-        ("assistive_load", case.assistive_load.is_some()),
-        ("suction_pressure_pa", case.suction_pressure_pa.is_some()),
-        ("synchronise_stop", case.synchronise_stop.is_some()),
-    ] {
-        if set {
-            return Err(ModelError::Invalid(format!(
-                "case '{}': `{key}` is a VSDEHA key; the EHA has no such part",
-                case.name
-            )));
-        }
-    }
-    if let Some(m) = case.motor_model {
-        cfg.motor.model = m;
-    }
-    if let Some(f) = case.speed_reference_filter {
-        cfg.motor.speed_reference_filter = f;
-    }
+    motor_case(case, &mut cfg.motor);
     if let Some(h) = case.step_s {
         cfg.step_s = h;
     }
@@ -286,6 +264,9 @@ pub fn run_case(
     case: &Case,
     progress: &mut dyn FnMut(f64),
 ) -> Result<CaseResult, ModelError> {
+    // the keys of parts an architecture lacks are refused here too, for a scenario built in
+    // code rather than loaded
+    scenario.validate().map_err(ModelError::Invalid)?;
     let path = resources.join(&scenario.config);
     match scenario.actuator {
         BenchActuator::Vsdeha => {
@@ -306,14 +287,19 @@ pub fn run_case(
         }
         BenchActuator::Deha => {
             let mut cfg = with_step::<Deha>(&path, case, |c| &mut c.step_s)?;
-            if let Some(m) = case.motor_model {
-                cfg.motor.model = m;
-            }
-            if let Some(f) = case.speed_reference_filter {
-                cfg.motor.speed_reference_filter = f;
-            }
+            motor_case(case, &mut cfg.motor);
             build_and_run::<Deha>(cfg, resources, scenario, case, progress)
         }
+    }
+}
+
+/// The case's motor model and speed-reference filter, where it sets them.
+fn motor_case(case: &Case, motor: &mut vsdeha::motor::config::MotorConfig) {
+    if let Some(m) = case.motor_model {
+        motor.model = m;
+    }
+    if let Some(f) = case.speed_reference_filter {
+        motor.speed_reference_filter = f;
     }
 }
 
@@ -448,11 +434,7 @@ fn simulate<A: SurfaceArchitecture>(
         ramps,
         energy,
         energies,
-        energy_balance_residual: if energy.electrical_j().abs() > 0.0 {
-            energy.relative_residual()
-        } else {
-            energies.balance_residual_j.abs() / energies.hydraulic_input_j.abs().max(1e-300)
-        },
+        energy_balance_residual: energies.relative_residual(),
         hydraulic_balance_residual_j: energy.hydraulic_residual_j(),
         stage_residuals: energy.stage_residuals(act.drive()),
         newton_iterations_max: act.solve_stats().newton_iterations_max,
