@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vsdeha" guid="{90f26778-546c-fb0a-fdeb-73e7ff2c1be6}" description="Variable Speed Digital Electro-Hydraulic Actuator (doctoral thesis, UFSC with Linköping University and Saab): digital pump of gear units on one variable-speed induction motor, on/off seat valves, cylinder; surface deflection command and hinge moment in" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vsdeha" guid="{d49423cf-ffc9-d3e7-81e1-5e867a567dc6}" description="Variable Speed Digital Electro-Hydraulic Actuator (doctoral thesis, UFSC with Linköping University and Saab): digital pump of gear units on one variable-speed induction motor, on/off seat valves, cylinder; surface deflection command and hinge moment in" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vsdeha" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -89,7 +89,7 @@
     <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
       <Real unit="N.m" min="-37952.0" max="37952.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 pump_unit_lost: one pump unit delivers nothing: its valve stays at rest (open, the unit recirculating) whatever its command (severity: the unit, 1 to the number of units (smallest first)); 2 motor_torque_loss: the motor gives only part of its torque limit (a duplex channel or winding lost) (severity: the share of torque left, 0 to 1); 3 inverter_trip: the inverter trips: the motor gives no torque and the shaft coasts (severity: none, 0); 4 sensor_biased: the rod position sensor reads off by a constant (severity: the bias, m at the rod, -0.05 to 0.05); 5 sensor_frozen: the rod position sensor holds the reading it had when the fault began (severity: none, 0) (README &quot;Faults&quot;)">
+    <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 pump_unit_lost: one pump unit delivers nothing: its valve stays at rest (open, the unit recirculating) whatever its command (severity: the unit, 1 to the number of units (smallest first)); 2 motor_torque_loss: the motor gives only part of its torque limit (a duplex channel or winding lost) (severity: the share of torque left, 0 to 1); 3 inverter_trip: an inverter trips: a simplex motor gives no torque and the shaft coasts; a duplex loses the tripped channel's share (severity: none, 0); 4 sensor_biased: the rod position sensor reads off by a constant (severity: the bias, m at the rod, -0.05 to 0.05); 5 sensor_frozen: the rod position sensor holds the reading it had when the fault began (severity: none, 0) (README &quot;Faults&quot;)">
       <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 4 --><ScalarVariable name="fault_severity" valueReference="3" causality="input" variability="continuous" description="the fault's size, in the unit its entry in `fault` names (checked against the fault's range when the step runs)">
@@ -293,7 +293,10 @@
     <!-- index 70 --><ScalarVariable name="energy_gross_cylinder_mechanical" valueReference="44" causality="output" variability="continuous" description="work on the load over positive power only (eq. 7.5, gross)">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 71 --><ScalarVariable name="generator_efficiency" valueReference="390" causality="parameter" variability="fixed" initial="exact" description="efficiency of the generator that makes the 270 V bus from the engine shaft">
+    <!-- index 71 --><ScalarVariable name="motor_channels" valueReference="421" causality="parameter" variability="fixed" initial="exact" description="1: one winding set on one inverter; 2: a duplex, two winding sets each on its own inverter with half the torque (fault inverter_trip trips one)">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 72 --><ScalarVariable name="generator_efficiency" valueReference="390" causality="parameter" variability="fixed" initial="exact" description="efficiency of the generator that makes the 270 V bus from the engine shaft">
       <Real min="0.5" max="1.0" start="0.9"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="eha" guid="{f2b74964-89fe-e1db-16fe-bc9d85619b9b}" description="Electro-hydrostatic actuator of the VSDEHA thesis's Appendix A on an elevon: one 16 cm3/rev gear pump (sized for the elevon by the Ch. 4 method) on the variable-speed induction motor, driven both ways, symmetric cylinder, pressurised reservoir, PI position control through the pump's flow map" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="eha" guid="{f671a5e0-cb35-d143-36bb-a34e9bc3c043}" description="Electro-hydrostatic actuator of the VSDEHA thesis's Appendix A on an elevon: one 16 cm3/rev gear pump (sized for the elevon by the Ch. 4 method) on the variable-speed induction motor, driven both ways, symmetric cylinder, pressurised reservoir, PI position control through the pump's flow map" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="eha" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -89,7 +89,7 @@
     <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
       <Real unit="N.m" min="-35580.0" max="35580.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 motor_torque_loss: the motor gives only part of its torque limit (a duplex channel or winding lost) (severity: the share of torque left, 0 to 1); 2 inverter_trip: the inverter trips: the motor gives no torque and the shaft coasts (severity: none, 0); 3 leakage_growth: the piston seal's leakage grows by a factor (wear) (severity: k, 1 to 1e6); 4 sensor_biased: the rod position sensor reads off by a constant (severity: the bias, m at the rod, -0.05 to 0.05); 5 sensor_frozen: the rod position sensor holds the reading it had when the fault began (severity: none, 0) (README &quot;Faults&quot;)">
+    <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 motor_torque_loss: the motor gives only part of its torque limit (a duplex channel or winding lost) (severity: the share of torque left, 0 to 1); 2 inverter_trip: an inverter trips: a simplex motor gives no torque and the shaft coasts; a duplex loses the tripped channel's share (severity: none, 0); 3 leakage_growth: the piston seal's leakage grows by a factor (wear) (severity: k, 1 to 1e6); 4 sensor_biased: the rod position sensor reads off by a constant (severity: the bias, m at the rod, -0.05 to 0.05); 5 sensor_frozen: the rod position sensor holds the reading it had when the fault began (severity: none, 0) (README &quot;Faults&quot;)">
       <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 4 --><ScalarVariable name="fault_severity" valueReference="3" causality="input" variability="continuous" description="the fault's size, in the unit its entry in `fault` names (checked against the fault's range when the step runs)">
@@ -257,7 +257,10 @@
     <!-- index 58 --><ScalarVariable name="energy_gross_cylinder_mechanical" valueReference="44" causality="output" variability="continuous" description="work on the load over positive power only (eq. 7.5, gross)">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 59 --><ScalarVariable name="generator_efficiency" valueReference="390" causality="parameter" variability="fixed" initial="exact" description="efficiency of the generator that makes the 270 V bus from the engine shaft">
+    <!-- index 59 --><ScalarVariable name="motor_channels" valueReference="421" causality="parameter" variability="fixed" initial="exact" description="1: one winding set on one inverter; 2: a duplex, two winding sets each on its own inverter with half the torque (fault inverter_trip trips one)">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 60 --><ScalarVariable name="generator_efficiency" valueReference="390" causality="parameter" variability="fixed" initial="exact" description="efficiency of the generator that makes the 270 V bus from the engine shaft">
       <Real min="0.5" max="1.0" start="0.9"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sha" guid="{e5d2278a-7f06-c933-c4aa-062fd3bee6e6}" description="Conventional servo-hydraulic actuator: critically centred four-way servo valve with second-order spool and null leakage on a central constant-pressure supply, symmetric cylinder, proportional position loop; electrical equivalent through a stated central pump and motor" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sha" guid="{b824aa82-6fec-3779-03ff-d106cd37e693}" description="Conventional servo-hydraulic actuator: critically centred four-way servo valve with second-order spool and null leakage on a central constant-pressure supply, symmetric cylinder, proportional position loop; electrical equivalent through a stated central pump and motor" generationTool="actuator FMUs of vsdeha-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sha" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -89,7 +89,7 @@
     <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
       <Real unit="N.m" min="-55650.0" max="55650.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 supply_lost: the hydraulic system fails: the supply line falls to the return pressure (severity: none, 0); 2 spool_jammed: the servo valve's spool jams at a fixed opening: a runaway (severity: the normalised spool opening, -1 to 1); 3 leakage_growth: the piston seal's leakage grows by a factor (wear) (severity: k, 1 to 1e6); 4 sensor_biased: the rod position sensor reads off by a constant (severity: the bias, m at the rod, -0.05 to 0.05); 5 sensor_frozen: the rod position sensor holds the reading it had when the fault began (severity: none, 0) (README &quot;Faults&quot;)">
+    <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 supply_lost: the hydraulic system fails (the first, of a tandem): its supply line falls to the return pressure (severity: none, 0); 2 spool_jammed: the servo valve's spool jams at a fixed opening: a runaway (severity: the normalised spool opening, -1 to 1); 3 leakage_growth: the piston seal's leakage grows by a factor (wear) (severity: k, 1 to 1e6); 4 sensor_biased: the rod position sensor reads off by a constant (severity: the bias, m at the rod, -0.05 to 0.05); 5 sensor_frozen: the rod position sensor holds the reading it had when the fault began (severity: none, 0) (README &quot;Faults&quot;)">
       <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 4 --><ScalarVariable name="fault_severity" valueReference="3" causality="input" variability="continuous" description="the fault's size, in the unit its entry in `fault` names (checked against the fault's range when the step runs)">
@@ -236,19 +236,22 @@
     <!-- index 51 --><ScalarVariable name="piston_area" valueReference="309" causality="parameter" variability="fixed" initial="exact" description="piston area of each side of the symmetric cylinder">
       <Real unit="m2" min="1e-5" max="0.1" start="0.00265"/>
     </ScalarVariable>
-    <!-- index 52 --><ScalarVariable name="generator_efficiency" valueReference="390" causality="parameter" variability="fixed" initial="exact" description="efficiency of the generator that makes the 270 V bus from the engine shaft">
+    <!-- index 52 --><ScalarVariable name="hydraulic_systems" valueReference="420" causality="parameter" variability="fixed" initial="exact" description="1: a simplex cylinder on one hydraulic system; 2: a tandem, each half on its own system with half the piston area, its own servo valve and mode valve (fault supply_lost fails the first)">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 53 --><ScalarVariable name="generator_efficiency" valueReference="390" causality="parameter" variability="fixed" initial="exact" description="efficiency of the generator that makes the 270 V bus from the engine shaft">
       <Real min="0.5" max="1.0" start="0.9"/>
     </ScalarVariable>
-    <!-- index 53 --><ScalarVariable name="pump_standby_power" valueReference="391" causality="parameter" variability="fixed" initial="exact" description="the engine-driven pump's shaft power at zero delivery (compensator, case drain, friction)">
+    <!-- index 54 --><ScalarVariable name="pump_standby_power" valueReference="391" causality="parameter" variability="fixed" initial="exact" description="the engine-driven pump's shaft power at zero delivery (compensator, case drain, friction)">
       <Real unit="W" min="0.0" max="100000.0" start="1750.0"/>
     </ScalarVariable>
-    <!-- index 54 --><ScalarVariable name="pump_rated_efficiency" valueReference="392" causality="parameter" variability="fixed" initial="exact" description="the engine-driven pump's overall efficiency at its rated delivery">
+    <!-- index 55 --><ScalarVariable name="pump_rated_efficiency" valueReference="392" causality="parameter" variability="fixed" initial="exact" description="the engine-driven pump's overall efficiency at its rated delivery">
       <Real min="0.5" max="1.0" start="0.88"/>
     </ScalarVariable>
-    <!-- index 55 --><ScalarVariable name="pump_rated_flow" valueReference="393" causality="parameter" variability="fixed" initial="exact" description="the engine-driven pump's rated delivery">
+    <!-- index 56 --><ScalarVariable name="pump_rated_flow" valueReference="393" causality="parameter" variability="fixed" initial="exact" description="the engine-driven pump's rated delivery">
       <Real unit="m3/s" displayUnit="L/min" min="1e-5" max="1.0" start="0.0016667"/>
     </ScalarVariable>
-    <!-- index 56 --><ScalarVariable name="pump_actuators_sharing_standby" valueReference="490" causality="parameter" variability="fixed" initial="exact" description="actuators on the pump's circuit sharing its standby equally">
+    <!-- index 57 --><ScalarVariable name="pump_actuators_sharing_standby" valueReference="490" causality="parameter" variability="fixed" initial="exact" description="actuators on the pump's circuit sharing its standby equally">
       <Integer min="1" max="100" start="9"/>
     </ScalarVariable>
   </ModelVariables>

@@ -210,6 +210,9 @@ pub struct BoundaryStep<'a> {
     /// line-fed: each pressure line's pressure and the power it delivers into the actuator
     /// (negative: pushed back into it), W
     pub lines: &'a [(f64, f64)],
+    /// line-fed: how many central hydraulic systems the actuator is on (a tandem's two), each
+    /// charging its pump's standby share
+    pub pump_circuits: u32,
 }
 
 /// Cumulative energies at the engine-shaft boundary, J, and the peaks of its powers, W.
@@ -301,7 +304,7 @@ impl EngineShaftLedger {
                     self.line_backflow_loss_j -= w * dt;
                 }
             }
-            let standby = pump.standby_share_w();
+            let standby = pump.standby_share_w() * f64::from(step.pump_circuits);
             let delivery = priced_w / pump.incremental_efficiency(ps);
             self.pump_standby_j += standby * dt;
             self.pump_delivered_j += priced_w * dt;
@@ -338,6 +341,7 @@ impl EngineShaftLedger {
             coils_w,
             pump_pressure_pa: 0.0,
             lines: &[],
+            pump_circuits: 0,
         };
         self.book(c, dt, &step, |l| add(ledger.heat_j(true), l.own_heat_j()));
     }
@@ -554,6 +558,7 @@ mod tests {
         let step = BoundaryStep {
             pump_pressure_pa: 2.1e7,
             lines: &lines,
+            pump_circuits: 1,
             ..Default::default()
         };
         l.book(&c, 1.0, &step, |l| l.own_heat_j());

@@ -289,15 +289,31 @@ pub struct LockingReaction {
     /// a valve whose position disagrees with its command this many times its switching time
     /// one way and back is flagged
     pub valve_monitor_factor: f64,
+    /// the motor's independent channels, each a winding set on its own inverter
+    pub motor_channels: u32,
 }
 
 impl LockingReaction {
     pub fn validate(&self) -> Result<(), String> {
         self.monitor.validate("fault_reaction.monitor")?;
+        validate_motor_channels(self.motor_channels)?;
         crate::data_file::require_positive(&[(
             "fault_reaction.valve_monitor_factor",
             self.valve_monitor_factor,
         )])
+    }
+}
+
+/// Most channels a motor-driven actuator's drive is installed with: a duplex.
+pub const MAX_MOTOR_CHANNELS: u32 = 2;
+
+pub fn validate_motor_channels(channels: u32) -> Result<(), String> {
+    if (1..=MAX_MOTOR_CHANNELS).contains(&channels) {
+        Ok(())
+    } else {
+        Err(format!(
+            "field 'fault_reaction.motor_channels' = {channels} must be 1 (simplex) or 2 (duplex)"
+        ))
     }
 }
 
@@ -342,7 +358,7 @@ pub mod kinds {
     };
     pub const INVERTER_TRIP: FaultKind = FaultKind {
         name: "inverter_trip",
-        description: "the inverter trips: the motor gives no torque and the shaft coasts",
+        description: "an inverter trips: a simplex motor gives no torque and the shaft coasts; a duplex loses the tripped channel's share",
         severity: "none, 0",
         severity_range: (0.0, 0.0),
     };
@@ -360,12 +376,18 @@ pub mod kinds {
     };
 }
 
-/// The share of its torque limit a motor has under `fault`, given where the motor faults sit in
-/// the architecture's list: what the torque loss leaves, none after a trip.
-pub fn torque_share(fault: Option<ActiveFault>, torque_loss: usize, inverter_trip: usize) -> f64 {
+/// The share of its torque limit a motor of `channels` equal channels has under `fault`, given
+/// where the motor faults sit in the architecture's list: what the torque loss leaves; after an
+/// inverter's trip, the other channels' share (none of a simplex).
+pub fn torque_share(
+    fault: Option<ActiveFault>,
+    torque_loss: usize,
+    inverter_trip: usize,
+    channels: u32,
+) -> f64 {
     match fault {
         Some(f) if f.kind == torque_loss => f.severity,
-        Some(f) if f.kind == inverter_trip => 0.0,
+        Some(f) if f.kind == inverter_trip => 1.0 - 1.0 / f64::from(channels.max(1)),
         _ => 1.0,
     }
 }
@@ -414,6 +436,28 @@ impl FaultState {
         self.mode = mode;
         self.detected_at_s.get_or_insert(t_s);
         true
+    }
+
+    /// A motor-driven actuator's reaction after its monitor's sample: the monitor's trip, or the
+    /// trip of a simplex drive's inverter, passivates into `mode` (true when it does now); a
+    /// duplex drive's tripped channel, which reports its own trip, leaves it degraded on the
+    /// other channel.
+    pub fn react_to_drive(
+        &mut self,
+        monitor_tripped: bool,
+        inverter_tripped: bool,
+        motor_channels: u32,
+        mode: Mode,
+        t_s: f64,
+        x_m: f64,
+    ) -> bool {
+        if monitor_tripped || (inverter_tripped && motor_channels <= 1) {
+            return self.passivate(mode, t_s);
+        }
+        if inverter_tripped {
+            self.degrade(t_s, x_m);
+        }
+        false
     }
 
     /// A flagged part at `t_s`: an active loop goes on degraded, its monitor restarted from

@@ -35,9 +35,31 @@ pub struct FailuresArgs {
     /// when the fault is set, s into the flight
     #[arg(long, default_value_t = 6.0)]
     pub fault_time_s: f64,
+    /// how the failing actuators are installed: as on a fighter's elevon (a tandem SHA on two
+    /// hydraulic systems, duplex motors) or the simplex actuator the energy comparison prices
+    #[arg(long, value_enum, default_value_t = Installation::Installed)]
+    pub installation: Installation,
     /// output directory
     #[arg(long, default_value = "out/failures")]
     pub out: PathBuf,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug, clap::ValueEnum)]
+pub enum Installation {
+    Installed,
+    Simplex,
+}
+
+/// How each packaged actuator is installed on a fighter's elevon, as its FMU's parameters, and
+/// its name: the SHA a tandem on the aircraft's two hydraulic systems, the motor-driven ones on
+/// duplex motors (resources/sha/sha.toml, resources/*/…toml `motor_channels`). The DHA and the
+/// ideal actuator have no redundant form here.
+fn installed(actuator: &str) -> Option<(&'static str, &'static [(&'static str, f64)])> {
+    match actuator {
+        "sha" => Some(("tandem", &[("hydraulic_systems", 2.0)])),
+        "vsdeha" | "eha" | "deha" => Some(("duplex", &[("motor_channels", 2.0)])),
+        _ => None,
+    }
 }
 
 /// The severity each fault is flown at by default, and why (ours).
@@ -71,6 +93,11 @@ pub struct Case {
     pub fault_code: i32,
     pub severity: f64,
     pub fault_time_s: f64,
+    /// "simplex", or the redundant form installed ("tandem", "duplex")
+    pub installation: String,
+    /// a healthy installed flight: what its redundancy costs at the engine shaft over the
+    /// simplex's healthy flight, mean W
+    pub installation_cost_w: Option<f64>,
     /// from the fault to its detection, s (None: not detected)
     pub detected_after_s: Option<f64>,
     /// what the actuator did at the end: active, degraded, damped, locked
@@ -95,9 +122,12 @@ pub struct Case {
     pub wall_clock_s: f64,
 }
 
-/// A case to fly: the actuator, the fault (None: healthy) with its code and severity.
+/// A case to fly: the actuator, its installation and the parameters that set it, the fault
+/// (None: healthy) with its code and severity.
 struct Plan<'a> {
     spec: &'a ActuatorSpec,
+    installation: &'static str,
+    parameters: Vec<(String, f64)>,
     fault: Option<(String, i32, f64)>,
 }
 
@@ -146,7 +176,11 @@ fn mode_name(mode: i32) -> &'static str {
 
 /// The cases: per actuator its healthy flight, then each fault asked for (all it models by
 /// default) at its severity; a fault name no actuator models, or a bad severity, is refused.
-fn plan<'a>(specs: &'a [ActuatorSpec], asked: &[String]) -> Result<Vec<Plan<'a>>, String> {
+fn plan<'a>(
+    specs: &'a [ActuatorSpec],
+    asked: &[String],
+    installation: Installation,
+) -> Result<Vec<Plan<'a>>, String> {
     let mut wanted: Vec<(String, Option<f64>)> = Vec::new();
     for a in asked {
         let (name, severity) = match a.split_once('=') {
@@ -167,7 +201,29 @@ fn plan<'a>(specs: &'a [ActuatorSpec], asked: &[String]) -> Result<Vec<Plan<'a>>
     let mut plans = Vec::new();
     let mut modelled = std::collections::BTreeSet::new();
     for spec in specs {
-        plans.push(Plan { spec, fault: None });
+        let simplex = Plan {
+            spec,
+            installation: "simplex",
+            parameters: spec.parameters.clone(),
+            fault: None,
+        };
+        // the installed form's healthy flight beside the simplex's, and its faults
+        let at = match (installation, installed(spec.name())) {
+            (Installation::Installed, Some((name, extra))) => {
+                let mut parameters = spec.parameters.clone();
+                parameters.extend(extra.iter().map(|(n, v)| (n.to_string(), *v)));
+                plans.push(simplex);
+                Plan {
+                    spec,
+                    installation: name,
+                    parameters,
+                    fault: None,
+                }
+            }
+            _ => simplex,
+        };
+        let (name, parameters) = (at.installation, at.parameters.clone());
+        plans.push(at);
         let kinds = vsdeha::fmi::model_by_identifier(spec.name()).map(|m| (m.faults)());
         let Some(kinds) = kinds else {
             // a third-party FMU: fly it healthy only (its faults are not known here)
@@ -203,6 +259,8 @@ fn plan<'a>(specs: &'a [ActuatorSpec], asked: &[String]) -> Result<Vec<Plan<'a>>
             }
             plans.push(Plan {
                 spec,
+                installation: name,
+                parameters: parameters.clone(),
                 fault: Some((kind.name.to_string(), k as i32 + 1, severity)),
             });
         }
@@ -235,7 +293,7 @@ fn fly(
     let inertias = Surface::ELEVONS.map(|s| data.hinge_inertia_kg_m2(s));
     let mut elevons = FmuElevons::new(
         &p.spec.path,
-        &p.spec.parameters,
+        &p.parameters,
         inertias,
         trim_cmd,
         trim_hinge,
@@ -279,6 +337,8 @@ fn fly(
         fault_code: code,
         severity,
         fault_time_s,
+        installation: p.installation.to_string(),
+        installation_cost_w: None,
         detected_after_s,
         reaction,
         completed: result.is_ok(),
@@ -312,11 +372,17 @@ fn charts(dir: &Path, case: &Case, surface: Surface, rows: &[Sample]) -> Result<
         points: t.iter().copied().zip(rows.iter().map(f)).collect(),
     };
     let title = format!(
-        "{}: {} {} at {} s",
-        case.actuator, case.surface, case.fault, case.fault_time_s
+        "{} ({}): {} {} at {} s",
+        case.actuator, case.installation, case.surface, case.fault, case.fault_time_s
     );
+    // the simplex's and the installed form's healthy flights apart
+    let stem = if case.fault_code == 0 && case.installation != "simplex" {
+        format!("{}_{}", case.fault, case.installation)
+    } else {
+        case.fault.clone()
+    };
     line_chart(
-        &dir.join(format!("{}_surface", case.fault)),
+        &dir.join(format!("{stem}_surface")),
         &format!("{title}, the failed elevon"),
         "time [s]",
         "deflection [deg]",
@@ -326,7 +392,7 @@ fn charts(dir: &Path, case: &Case, surface: Surface, rows: &[Sample]) -> Result<
         ],
     )?;
     line_chart(
-        &dir.join(format!("{}_aircraft", case.fault)),
+        &dir.join(format!("{stem}_aircraft")),
         &format!("{title}, the aircraft"),
         "time [s]",
         "angle [deg]",
@@ -343,7 +409,7 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 
 fn markdown(cases: &[Case]) -> String {
     let mut md = String::from(
-        "| actuator | fault (severity) | detected after | reaction | failed surface: largest error, end (command) | aircraft: largest bank, altitude departure, largest sideslip | shaft energy of the surface |\n|---|---|---|---|---|---|---|\n",
+        "| actuator (installation) | fault (severity) | detected after | reaction | failed surface: largest error, end (command) | aircraft: largest bank, altitude departure, largest sideslip | shaft energy of the surface |\n|---|---|---|---|---|---|---|\n",
     );
     for c in cases {
         let fault = if c.fault_code == 0 {
@@ -358,10 +424,14 @@ fn markdown(cases: &[Case]) -> String {
             format!("{detected} ms")
         };
         let completed = if c.completed { "" } else { " — flight ended" };
+        let cost = c
+            .installation_cost_w
+            .map_or(String::new(), |w| format!(" ({w:+.0} W over the simplex)"));
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {}{} | {:.1}°, {:.1}° ({:.1}°) | {:.1}°, {:.1} m, {:.2}° | {} J |",
+            "| {} ({}) | {} | {} | {}{} | {:.1}°, {:.1}° ({:.1}°) | {:.1}°, {:.1} m, {:.2}° | {} J{} |",
             c.actuator,
+            c.installation,
             fault,
             detected,
             c.reaction,
@@ -373,19 +443,22 @@ fn markdown(cases: &[Case]) -> String {
             c.altitude_dev_m,
             c.max_sideslip_deg,
             opt(c.energy_engine_shaft_j, 0),
+            cost,
         );
     }
     md
 }
 
 fn csv(cases: &[Case]) -> String {
-    let mut s = String::from("actuator,surface,fault,fault_code,severity,fault_time_s,detected_after_s,reaction,completed,max_bank_deg,final_bank_deg,altitude_dev_m,max_sideslip_deg,failed_surface_max_error_deg,failed_surface_final_deg,failed_surface_final_command_deg,energy_hydraulic_input_j,energy_engine_shaft_j,monitor_largest_lag_m\n");
+    let mut s = String::from("actuator,installation,installation_cost_w,surface,fault,fault_code,severity,fault_time_s,detected_after_s,reaction,completed,max_bank_deg,final_bank_deg,altitude_dev_m,max_sideslip_deg,failed_surface_max_error_deg,failed_surface_final_deg,failed_surface_final_command_deg,energy_hydraulic_input_j,energy_engine_shaft_j,monitor_largest_lag_m\n");
     let o = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
     for c in cases {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             c.actuator,
+            c.installation,
+            o(c.installation_cost_w),
             c.surface,
             c.fault,
             c.fault_code,
@@ -444,10 +517,10 @@ pub fn run(resources: &Path, a: FailuresArgs) -> Result<Vec<Case>, String> {
             parameters: vec![],
         })
         .collect();
-    plan(&provisional, &a.faults)?;
+    plan(&provisional, &a.faults, a.installation)?;
     let data = AircraftData::load(&resources.join(&scenario.aircraft))?;
     let specs = crate::actuator_run::resolve_all(&names, resources, &a.out.join("fmu"))?;
-    let plans = plan(&specs, &a.faults)?;
+    let plans = plan(&specs, &a.faults, a.installation)?;
     std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
     let bar = ProgressBar::new(plans.len() as u64);
     bar.set_style(
@@ -464,9 +537,17 @@ pub fn run(resources: &Path, a: FailuresArgs) -> Result<Vec<Case>, String> {
         })
         .collect();
     bar.finish_and_clear();
-    let mut cases = Vec::new();
+    let mut cases: Vec<Case> = Vec::new();
     for r in flown {
-        let (case, rows) = r?;
+        let (mut case, rows) = r?;
+        if case.fault_code == 0 && case.installation != "simplex" {
+            let simplex = cases
+                .iter()
+                .find(|c| c.actuator == case.actuator && c.fault_code == 0);
+            case.installation_cost_w = simplex.and_then(|c| {
+                Some((case.energy_engine_shaft_j? - c.energy_engine_shaft_j?) / scenario.duration_s)
+            });
+        }
         let dir = a.out.join(&case.actuator);
         std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         if let Err(e) = charts(&dir, &case, Surface::ELEVONS[surface], &rows) {

@@ -6,6 +6,7 @@
 use aircraft::flight::{ActuatorEnergy, ElevonActuators};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::schema::fmi2::ScalarVariableElement;
 use fmi::traits::FmiImport;
 use std::path::Path;
 
@@ -147,11 +148,23 @@ impl FmuElevons {
                 missing.join(", ")
             ));
         }
+        // a parameter is set as the type the FMU declares it (an Integer's value whole)
         let mut parameter_refs = Vec::new();
         for (name, value) in parameters {
-            let r = find(name)
+            let v = md
+                .model_variables
+                .variables
+                .iter()
+                .find(|v| v.name == *name)
                 .ok_or_else(|| format!("{}: the FMU has no parameter '{name}'", fmu.display()))?;
-            parameter_refs.push((r, *value));
+            let integer = matches!(v.elem, ScalarVariableElement::Integer(_));
+            if integer && (value.fract() != 0.0 || value.abs() > f64::from(i32::MAX)) {
+                return Err(format!(
+                    "{}: parameter '{name}' is an Integer, {value} is not a whole number",
+                    fmu.display()
+                ));
+            }
+            parameter_refs.push((v.value_reference, *value, integer));
         }
         // a third-party FMU may not take the surface's inertia: it then moves what it models
         let inertia_ref = find("surface_inertia");
@@ -200,9 +213,13 @@ impl FmuElevons {
                 inst.set_real(&[r], &[inertia])
                     .map_err(|e| format!("{name}: surface_inertia = {inertia}: {e:?}"))?;
             }
-            for (r, v) in &parameter_refs {
-                inst.set_real(&[*r], &[*v])
-                    .map_err(|e| format!("{name}: setting parameter {r} = {v}: {e:?}"))?;
+            for &(r, v, integer) in &parameter_refs {
+                let set = if integer {
+                    inst.set_integer(&[r], &[v as i32])
+                } else {
+                    inst.set_real(&[r], &[v])
+                };
+                set.map_err(|e| format!("{name}: setting parameter {r} = {v}: {e:?}"))?;
             }
             Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
             Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;

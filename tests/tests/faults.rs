@@ -6,7 +6,9 @@
 //! to damping at once; a jammed spool runs away until the in-line model monitor trips (2° for
 //! 50 ms) and the mode valve blocks the servo valve and damps the surface; a grown seal leak
 //! and a biased sensor leave it tracking, the bias undetected; a frozen sensor is caught by the
-//! monitor as soon as the command moves.
+//! monitor as soon as the command moves. Installed as a tandem on two hydraulic systems
+//! ([installation] hydraulic_systems = 2), it loses one system's supply degraded, the other
+//! half still driving, and pays a second pump's standby share.
 //!
 //! The DHA (resources/dha/dha.toml [fault_reaction]): lost supply locks it (every valve shut,
 //! the trapped fluid holds the surface); a seat valve stuck closed or open is flagged by its
@@ -17,7 +19,8 @@
 //! valve's position switch the first time the selection asks for it, and the selection does
 //! without it (degraded, still tracking); half its motor torque lost, it still tracks; an
 //! inverter trip locks it at once (its manifold valves hold the rod); a frozen sensor trips the
-//! monitor, which locks it.
+//! monitor, which locks it. On a duplex motor (motor_channels = 2) an inverter trip loses one
+//! channel's half of the torque, and the VSDEHA, the DEHA and the EHA all drive on, degraded.
 
 use vsdeha::actuator::{RodInput, SurfaceActuator};
 use vsdeha::architecture::SurfaceArchitecture;
@@ -97,6 +100,64 @@ fn the_sha_without_supply_goes_to_damping_and_yields_slowly() {
         (moving / v - 1.0).abs() < 0.15,
         "yields at {moving} m/s, the orifice passes {v} m/s"
     );
+}
+
+fn tandem_sha() -> Sha {
+    let mut c = ShaConfig::load(&resources().join("sha/sha.toml")).unwrap();
+    c.installation.hydraulic_systems = 2;
+    on_its_surface(c, &(), 0.05, 5000.0)
+}
+
+/// The tandem's halves, half the area and half the valve each, move the rod as the simplex
+/// does: the same 5 mm step against 5 kN within 0.05 mm at every 10 ms (the halves' Newton
+/// solves converge to their own tolerances); and standing still it pays two pumps' standby
+/// shares where the simplex pays one, exactly.
+#[test]
+fn the_tandem_sha_moves_as_the_simplex_and_pays_a_second_standby() {
+    let (_, mut simplex) = sha();
+    let mut tandem = tandem_sha();
+    for k in 0..50 {
+        let target = if k < 5 { 0.05 } else { 0.055 };
+        simplex.advance(0.01, &at(target, 5000.0)).unwrap();
+        tandem.advance(0.01, &at(target, 5000.0)).unwrap();
+        let apart = (simplex.rod_position_m() - tandem.rod_position_m()).abs();
+        assert!(
+            apart < 5e-5,
+            "{apart} m apart at {} s",
+            0.01 * (k + 1) as f64
+        );
+    }
+    let (one, two) = (
+        simplex.state.shaft.pump_standby_j,
+        tandem.state.shaft.pump_standby_j,
+    );
+    assert!(
+        one > 0.0 && (two / one - 2.0).abs() < 1e-12,
+        "{one} J, {two} J"
+    );
+}
+
+/// The tandem's first system lost at 0.3 s while it holds 5 kN: its pressure switch reports it
+/// within a control sample, its mode valve joins its half's chambers, and the second half alone
+/// (half the stall force, the full rate) moves the rod 5 mm out and holds it within 0.5 mm,
+/// degraded, never damped.
+#[test]
+fn a_tandem_sha_drives_on_its_second_system() {
+    let mut a = tandem_sha();
+    a.advance(0.3, &at(0.05, 5000.0)).unwrap();
+    a.set_fault(Some(ActiveFault {
+        kind: kind("supply_lost"),
+        severity: 0.0,
+    }))
+    .unwrap();
+    a.advance(0.7, &at(0.055, 5000.0)).unwrap();
+    let status = a.fault_status();
+    assert_eq!(status.mode, Mode::Degraded);
+    let detected = status.detected_at_s.expect("detected");
+    assert!((0.3..=0.3 + 1.5e-3).contains(&detected), "{detected} s");
+    assert_eq!(a.state.mode_valves, [1.0, 0.0]);
+    let error = (a.rod_position_m() - 0.055).abs();
+    assert!(error < 5e-4, "{error} m off");
 }
 
 /// A spool jammed half open at 0.3 s on a held surface runs the rod away until the monitor
@@ -556,4 +617,49 @@ fn an_inverter_trip_locks_the_vsdeha_and_the_deha() {
     }
     case(vsdeha_elevon(), vsdeha::vsdeha::FAULTS, "vsdeha");
     case(deha(), vsdeha::deha::FAULTS, "deha");
+}
+
+/// On a duplex motor, an inverter's trip at 0.3 s while it holds 5 kN is reported at once and
+/// leaves the other channel's half of the torque: the VSDEHA, the DEHA and the EHA each move
+/// the rod 5 mm out and hold it within 0.5 mm, degraded, neither locked nor damped.
+#[test]
+fn a_duplex_drive_drives_on_after_one_inverter_trips() {
+    fn case<A: SurfaceArchitecture>(mut a: A, kinds: &[FaultKind], name: &str) {
+        a.advance(0.3, &at(0.05, 5000.0)).unwrap();
+        a.set_fault(fault(kinds, "inverter_trip", 0.0)).unwrap();
+        a.advance(0.7, &at(0.055, 5000.0)).unwrap();
+        let status = a.fault_status();
+        assert_eq!(status.mode, Mode::Degraded, "{name}");
+        let detected = status.detected_at_s.expect("detected");
+        assert!(
+            (0.3..=0.3 + 1.5e-3).contains(&detected),
+            "{name}: {detected} s"
+        );
+        let error = (a.rod_position_m() - 0.055).abs();
+        assert!(error < 5e-4, "{name}: {error} m off");
+    }
+    let mut c = vsdeha_tests::config("elevon.toml");
+    c.fault_reaction.as_mut().unwrap().motor_channels = 2;
+    let data = Vsdeha::load_data(&c, &resources()).unwrap();
+    case::<Vsdeha>(
+        on_its_surface(c, &data, 0.05, 5000.0),
+        vsdeha::vsdeha::FAULTS,
+        "vsdeha",
+    );
+    let mut c = DehaConfig::load(&resources().join("deha/deha.toml")).unwrap();
+    c.fault_reaction.motor_channels = 2;
+    let data = Deha::load_data(&c, &resources()).unwrap();
+    case::<Deha>(
+        on_its_surface(c, &data, 0.05, 5000.0),
+        vsdeha::deha::FAULTS,
+        "deha",
+    );
+    let mut c = EhaConfig::load(&resources().join("eha/elevon.toml")).unwrap();
+    c.fault_reaction.as_mut().unwrap().motor_channels = 2;
+    let data = Eha::load_data(&c, &resources()).unwrap();
+    case::<Eha>(
+        on_its_surface(c, &data, 0.05, 5000.0),
+        vsdeha::eha::FAULTS,
+        "eha",
+    );
 }

@@ -49,6 +49,7 @@ impl ActuatorModel for DehaModel {
         rows.extend(mass_and_step(|c: &mut DehaConfig| &mut c.cylinder.mass_kg, |c| &mut c.step_s));
         rows.push(motor_model(|c: &mut DehaConfig| &mut c.motor.model));
         rows.extend(gross_energies(|a: &Deha| &a.state.energy));
+        rows.push(crate::fmi::pump_driven::motor_channels(|c: &mut DehaConfig| Some(&mut c.fault_reaction.motor_channels)));
         rows.push(crate::fmi::engine_shaft_rows::generator(|c: &mut DehaConfig| &mut c.engine_shaft));
         rows
     }

@@ -582,9 +582,14 @@ impl Deha {
                 .monitor
                 .sample(&r.monitor, s.time_s, c.sample_period_s, reference_m, x);
         let inverter = s.faults.is(INVERTER_TRIP);
-        if tripped || inverter {
-            s.faults.passivate(Mode::Locked, s.time_s);
-        }
+        s.faults.react_to_drive(
+            tripped,
+            inverter,
+            r.motor_channels,
+            Mode::Locked,
+            s.time_s,
+            x,
+        );
         // the selections a flagged valve leaves: stuck at rest, none that energises it; stuck
         // energised, only those that do
         let flagged = s.flagged_valve;
@@ -811,7 +816,8 @@ impl crate::architecture::SurfaceArchitecture for Deha {
         if let Some(f) = fault {
             check_fault(f)?;
         }
-        let share = crate::fault::torque_share(fault, MOTOR_TORQUE_LOSS, INVERTER_TRIP);
+        let channels = self.config.fault_reaction.motor_channels;
+        let share = crate::fault::torque_share(fault, MOTOR_TORQUE_LOSS, INVERTER_TRIP, channels);
         let mut drive = self.state.drive.clone();
         drive.set_torque_available(share)?;
         self.state.drive = drive;

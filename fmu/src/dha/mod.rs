@@ -531,6 +531,7 @@ impl Dha {
                 coils_w,
                 pump_pressure_pa: pump_pa,
                 lines: &lines,
+                pump_circuits: 1,
             };
             shaft.book(engine, dt, &step, |l| add(e.heat_j(false), l.own_heat_j()));
             *line_power = -w.to_boundaries_w;

@@ -98,6 +98,8 @@ pub struct EhaFaultReaction {
     pub bypass_valve_time_s: f64,
     /// the damping orifice's turbulent coefficient, m³/(s·Pa^0.5)
     pub damping_orifice_m3_s_pa05: f64,
+    /// the motor's independent channels, each a winding set on its own inverter
+    pub motor_channels: u32,
 }
 
 /// The faults the EHA models, the FMU's `fault` 1–5 in this order.
@@ -148,6 +150,7 @@ impl EhaConfig {
         }
         if let Some(r) = &self.fault_reaction {
             r.monitor.validate("fault_reaction.monitor")?;
+            crate::fault::validate_motor_channels(r.motor_channels)?;
             crate::data_file::require_positive(&[
                 ("fault_reaction.bypass_valve_time_s", r.bypass_valve_time_s),
                 (
@@ -360,8 +363,13 @@ impl Eha {
                 input.position_reference_m,
                 sensed,
             );
+            // a duplex's tripped channel is left open (ours: shorted, it would brake the shaft
+            // the other channel drives)
             let inverter = s.faults.is(INVERTER_TRIP);
-            if (tripped || inverter) && s.faults.passivate(Mode::Damped, s.time_s) {
+            let (channels, t) = (r.motor_channels, s.time_s);
+            if s.faults
+                .react_to_drive(tripped, inverter, channels, Mode::Damped, t, sensed)
+            {
                 s.drive.set_windings_shorted(true).ok();
             }
         }
@@ -597,7 +605,8 @@ impl crate::architecture::SurfaceArchitecture for Eha {
             }
             crate::fault::check(FAULTS, f)?;
         }
-        let share = crate::fault::torque_share(fault, MOTOR_TORQUE_LOSS, INVERTER_TRIP);
+        let channels = self.config.fault_reaction.map_or(1, |r| r.motor_channels);
+        let share = crate::fault::torque_share(fault, MOTOR_TORQUE_LOSS, INVERTER_TRIP, channels);
         let mut drive = self.state.drive.clone();
         drive.set_torque_available(share)?;
         self.state.drive = drive;

@@ -89,3 +89,23 @@ pub fn gross_energies<C, A: 'static>(ledger: fn(&A) -> &EnergyLedger) -> Vec<Row
         Row::real_output("energy_gross_cylinder_mechanical", 44, "J", "work on the load over positive power only (eq. 7.5, gross)", move |a: &A| ledger(a).stage_parts().cylinder_mechanical.forward_j),
     ]
 }
+
+/// The motor's independent channels as an Integer parameter (vr 421): 1 simplex, 2 duplex (a
+/// tripped inverter then leaves the other channel's half of the torque). A configuration
+/// without a fault reaction models no fault and keeps 1.
+pub fn motor_channels<C: Clone + 'static, A: 'static>(
+    at: fn(&mut C) -> Option<&mut u32>,
+) -> Row<C, A> {
+    Row::integer_parameter(
+        "motor_channels",
+        421,
+        "1: one winding set on one inverter; 2: a duplex, two winding sets each on its own inverter with half the torque (fault inverter_trip trips one)",
+        move |c: &C| at(&mut c.clone()).map_or(1, |n| *n as i32),
+        move |c: &mut C, k| {
+            if let Some(n) = at(c) {
+                *n = k.clamp(1, crate::fault::MAX_MOTOR_CHANNELS as i32) as u32;
+            }
+        },
+    )
+    .range(1.0, crate::fault::MAX_MOTOR_CHANNELS as f64)
+}

@@ -1,5 +1,5 @@
 //! The SHA as an FMU (`sha.fmu`): the common surface-actuator interface plus its chamber
-//! pressures, spool, supply flow and line power. Supply pressure, null leakage, piston area
+//! pressures, spool, supply flow and line power (of the first system's half, for a tandem). Supply pressure, null leakage, piston area
 //! and loop gain are parameters, so a sweep needs no new package.
 
 use super::{Sha, ShaConfig, A, B};
@@ -21,7 +21,7 @@ impl ActuatorModel for ShaModel {
         let mut rows = vec![
             Row::real_output("pressure_a", 30, "Pa", "pressure of chamber A, the side that extends the rod", |a: &Sha| a.state.circuit.pressures_pa[A]).display("bar"),
             Row::real_output("pressure_b", 31, "Pa", "pressure of chamber B, the side that retracts the rod", |a: &Sha| a.state.circuit.pressures_pa[B]).display("bar"),
-            Row::real_output("spool_position", 32, "", "servo-valve spool position, ±1 fully open, positive extends", |a: &Sha| a.state.spool.position),
+            Row::real_output("spool_position", 32, "", "servo-valve spool position, ±1 fully open, positive extends", |a: &Sha| a.state.spools[0].position),
             Row::real_output("spool_command", 33, "", "spool command of the position loop", |a: &Sha| a.state.spool_command),
             Row::real_output("supply_flow", 34, "m3/s", "flow drawn from the supply line, valve flow and null leakage", |a: &Sha| a.state.supply_flow_m3_s).display("L/min"),
             Row::real_output("line_power", 35, "W", "hydraulic power the supply and return lines deliver, sum of p·q", |a: &Sha| a.state.line_power_w),
@@ -33,6 +33,7 @@ impl ActuatorModel for ShaModel {
             Row::real_parameter("piston_mass", 307, "kg", "the piston and rod's own mass (the surface adds surface_inertia / lever_arm²)", |c: &mut ShaConfig| &mut c.cylinder.mass_kg).range(0.1, 1.0e4),
             Row::real_parameter("internal_step", 308, "s", "internal step of the hydraulic solve", |c: &mut ShaConfig| &mut c.step_s).range(1.0e-5, 1.0e-3),
             piston_area(),
+            Row::integer_parameter("hydraulic_systems", 420, "1: a simplex cylinder on one hydraulic system; 2: a tandem, each half on its own system with half the piston area, its own servo valve and mode valve (fault supply_lost fails the first)", |c: &ShaConfig| c.installation.hydraulic_systems as i32, |c: &mut ShaConfig, k| c.installation.hydraulic_systems = k.clamp(1, 2) as u32).range(1.0, 2.0),
         ];
         rows.push(crate::fmi::engine_shaft_rows::generator(|c: &mut ShaConfig| &mut c.engine_shaft));
         rows.extend(crate::fmi::engine_shaft_rows::central_pump(|c: &mut ShaConfig| &mut c.engine_shaft));

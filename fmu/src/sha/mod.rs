@@ -56,11 +56,22 @@ pub struct ShaFaultReaction {
     pub damping_orifice_m3_s_pa05: f64,
 }
 
+/// How the SHA is installed on the surface: one cylinder on one hydraulic system, or a tandem
+/// cylinder, two pistons on one rod, each half with its own servo valve and mode valve on its
+/// own hydraulic system (the installation of a fighter's primary flight-control servos, whose
+/// two systems keep the surface active when one fails).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShaInstallation {
+    /// 1 (simplex) or 2 (tandem)
+    pub hydraulic_systems: u32,
+}
+
 /// The faults the SHA models, the FMU's `fault` 1–5 in this order.
 pub const FAULTS: &[FaultKind] = &[
     FaultKind {
         name: "supply_lost",
-        description: "the hydraulic system fails: the supply line falls to the return pressure",
+        description: "the hydraulic system fails (the first, of a tandem): its supply line falls to the return pressure",
         severity: "none, 0",
         severity_range: (0.0, 0.0),
     },
@@ -100,6 +111,7 @@ pub struct ShaConfig {
     pub central_supply: CentralSupply,
     pub engine_shaft: EngineShaftConfig,
     pub fault_reaction: ShaFaultReaction,
+    pub installation: ShaInstallation,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub surface: Option<SurfaceKinematics>,
 }
@@ -149,6 +161,12 @@ impl ShaConfig {
                 self.step_s
             ));
         }
+        if !(1..=MAX_SYSTEMS as u32).contains(&self.installation.hydraulic_systems) {
+            return Err(format!(
+                "field 'installation.hydraulic_systems' = {} must be 1 (simplex) or 2 (tandem)",
+                self.installation.hydraulic_systems
+            ));
+        }
         self.central_supply.validate()?;
         let r = &self.fault_reaction;
         r.monitor.validate("fault_reaction.monitor")?;
@@ -173,7 +191,8 @@ pub struct ShaState {
     pub time_s: f64,
     /// chamber A (extends) and B (retracts), the piston, its friction
     pub circuit: CircuitState,
-    pub spool: Spool,
+    /// each hydraulic system's servo-valve spool (the second unused by a simplex)
+    pub spools: [Spool; MAX_SYSTEMS],
     pub spool_command: f64,
     pub next_control_s: f64,
     /// flow drawn from the supply line, m³/s
@@ -189,8 +208,8 @@ pub struct ShaState {
     pub solve: SolveStats,
     /// the fault in force, the monitor, the mode and when a fault was detected
     pub faults: FaultState,
-    /// the mode valve's travel towards damping, 0 (active) to 1 (damped)
-    pub mode_valve: f64,
+    /// each system's mode valve, its travel towards damping, 0 (active) to 1 (damped)
+    pub mode_valves: [f64; MAX_SYSTEMS],
 }
 
 #[derive(Debug, Clone)]
@@ -200,45 +219,69 @@ pub struct Sha {
     pub state: ShaState,
 }
 
-/// Nodes: chamber A (extend side), chamber B (retract side).
+/// Nodes: chamber A (extend side), chamber B (retract side) of the first system's half; a
+/// tandem's second half has its A and B at `NODES_PER_SYSTEM` further.
 pub const A: usize = 0;
 pub const B: usize = 1;
-/// Boundaries: the supply and the return line.
+const NODES_PER_SYSTEM: usize = 2;
+/// At most a tandem.
+pub const MAX_SYSTEMS: usize = 2;
+/// Boundaries, per system: its supply and its return line.
 const SUPPLY: usize = 0;
 const RETURN: usize = 1;
-/// The circuit's first four elements are the servo valve's edges; the seventh the leakage
-/// between the chambers (its coefficient grows with [`LEAKAGE_GROWTH`]).
+/// Each system's elements: its servo valve's four edges, the anti-cavitation check valves, the
+/// leakage between its chambers (grown by [`LEAKAGE_GROWTH`]), the mode valve's damping orifice.
 const SERVO_EDGES: usize = 4;
 const LEAKAGE: usize = 6;
+const ELEMENTS_PER_SYSTEM: usize = 8;
 
-/// The SHA circuit: the servo valve's edges P→A and B→T open for a positive spool, P→B and
-/// A→T for a negative one; anti-cavitation check valves from the return into each chamber; the
-/// cylinder's leakage; the mode valve's damping orifice between the chambers, open with its
-/// travel (spool 1). Valve losses are booked as control-valve (manifold) losses.
+/// The SHA circuit, per hydraulic system: the servo valve's edges P→A and B→T open for a
+/// positive spool, P→B and A→T for a negative one; anti-cavitation check valves from the return
+/// into each chamber; the cylinder's leakage; the mode valve's damping orifice between the
+/// chambers, open with its travel. Spools: system k's servo valve is spool 2k, its mode valve
+/// 2k + 1. Valve losses are booked as control-valve (manifold) losses.
+///
+/// A tandem's halves each carry half the piston area and half the dead volume, with a servo
+/// valve of half the rated flow and null leakage and a damping orifice of half the coefficient
+/// (ours: the same loop gain, stiffness and damped rate as the simplex; the next catalogue size
+/// down, 19 L/min, of the simplex's 38 L/min G772 is exactly half). Each piston seal leaks as
+/// the simplex's.
 fn compose(c: &ShaConfig) -> Circuit {
-    let (a, b) = (Terminal::Node(A), Terminal::Node(B));
-    let (p, t) = (Terminal::Fixed(SUPPLY), Terminal::Fixed(RETURN));
+    let systems = c.installation.hydraulic_systems as usize;
+    let share = 1.0 / systems as f64;
     let v = &c.servo_valve;
     let (k_open, k_null) = (
-        v.k_open(),
-        v.k_null(c.supply_pressure_pa, c.return_pressure_pa),
+        v.k_open() * share,
+        v.k_null(c.supply_pressure_pa, c.return_pressure_pa) * share,
     );
-    let edge = |opens_positive| Restriction::SpoolEdge {
-        spool: 0,
-        opens_positive,
-        k_open_m3_s_pa05: k_open,
-        k_null_m3_s_pa05: k_null,
-    };
     let element = |from, to, restriction, ledger| Element {
         from,
         to,
         restriction,
         ledger,
     };
-    Circuit {
-        volumes: vec![NodeVolume::Chamber(0), NodeVolume::Chamber(1)],
-        boundary_pressures_pa: vec![c.supply_pressure_pa, c.return_pressure_pa],
-        elements: vec![
+    let mut half = c.cylinder;
+    half.area_extend_m2 *= share;
+    half.area_retract_m2 *= share;
+    half.dead_volume_m3 *= share;
+    let (mut volumes, mut boundary_pressures_pa, mut elements, mut chambers) =
+        (vec![], vec![], vec![], vec![]);
+    for k in 0..systems {
+        let (na, nb) = (NODES_PER_SYSTEM * k + A, NODES_PER_SYSTEM * k + B);
+        let (a, b) = (Terminal::Node(na), Terminal::Node(nb));
+        let (p, t) = (
+            Terminal::Fixed(2 * k + SUPPLY),
+            Terminal::Fixed(2 * k + RETURN),
+        );
+        let edge = |opens_positive| Restriction::SpoolEdge {
+            spool: 2 * k,
+            opens_positive,
+            k_open_m3_s_pa05: k_open,
+            k_null_m3_s_pa05: k_null,
+        };
+        volumes.extend([NodeVolume::Chamber(na), NodeVolume::Chamber(nb)]);
+        boundary_pressures_pa.extend([c.supply_pressure_pa, c.return_pressure_pa]);
+        elements.extend([
             element(p, a, edge(true), CONTROL_VALVES),
             element(b, t, edge(true), CONTROL_VALVES),
             element(p, b, edge(false), CONTROL_VALVES),
@@ -255,16 +298,22 @@ fn compose(c: &ShaConfig) -> Circuit {
                 a,
                 b,
                 Restriction::SpoolEdge {
-                    spool: 1,
+                    spool: 2 * k + 1,
                     opens_positive: true,
-                    k_open_m3_s_pa05: c.fault_reaction.damping_orifice_m3_s_pa05,
+                    k_open_m3_s_pa05: c.fault_reaction.damping_orifice_m3_s_pa05 * share,
                     k_null_m3_s_pa05: 0.0,
                 },
                 CONTROL_VALVES,
             ),
-        ],
+        ]);
+        chambers.extend(Chamber::pair(&half, na, nb));
+    }
+    Circuit {
+        volumes,
+        boundary_pressures_pa,
+        elements,
         pumps: vec![],
-        chambers: Chamber::pair(&c.cylinder, A, B),
+        chambers,
         cylinder: c.cylinder,
         friction: c.friction,
         density_kg_m3: c.fluid.density_kg_m3,
@@ -283,8 +332,11 @@ impl Sha {
         let shift = (f0_n - mid * (cyl.area_extend_m2 - cyl.area_retract_m2))
             / (cyl.area_extend_m2 + cyl.area_retract_m2);
         let mut pressures_pa = [0.0; MAX_NODES];
-        pressures_pa[A] = (mid + shift).clamp(pr, ps);
-        pressures_pa[B] = (mid - shift).clamp(pr, ps);
+        // a tandem's halves share the load equally
+        for k in 0..config.installation.hydraulic_systems as usize {
+            pressures_pa[NODES_PER_SYSTEM * k + A] = (mid + shift).clamp(pr, ps);
+            pressures_pa[NODES_PER_SYSTEM * k + B] = (mid - shift).clamp(pr, ps);
+        }
         let circuit_state = CircuitState {
             pressures_pa,
             position_m: x0_m,
@@ -297,7 +349,7 @@ impl Sha {
             state: ShaState {
                 time_s: 0.0,
                 circuit: circuit_state,
-                spool: Spool::default(),
+                spools: [Spool::default(); MAX_SYSTEMS],
                 spool_command: 0.0,
                 next_control_s: 0.0,
                 supply_flow_m3_s: 0.0,
@@ -309,7 +361,7 @@ impl Sha {
                 initial_stored_j,
                 solve: SolveStats::default(),
                 faults: FaultState::new(x0_m),
-                mode_valve: 0.0,
+                mode_valves: [0.0; MAX_SYSTEMS],
             },
             circuit,
             config,
@@ -328,39 +380,45 @@ impl Sha {
 
     fn internal_step(&mut self, dt: f64, input: &RodInput) -> Result<(), String> {
         let c = &self.config;
+        let systems = c.installation.hydraulic_systems as usize;
+        let share = 1.0 / systems as f64;
         let fault = self.state.faults.fault;
         let is = |kind: usize| fault.is_some_and(|f| f.kind == kind);
-        // the fault's physics on the circuit: the supply line, the seal's leakage
-        let supply_pa = if is(SUPPLY_LOST) {
-            c.return_pressure_pa
-        } else {
-            c.supply_pressure_pa
-        };
+        // the fault's physics on the circuit: the first system's supply line, its seal's leakage
+        let mut supply_pa = [c.supply_pressure_pa; MAX_SYSTEMS];
+        if is(SUPPLY_LOST) {
+            supply_pa[0] = c.return_pressure_pa;
+        }
         let leakage = c.cylinder.leakage_m5_ns
             * fault
                 .filter(|f| f.kind == LEAKAGE_GROWTH)
                 .map_or(1.0, |f| f.severity);
-        // the mode valve blocks the servo valve's ports, its null leakage with them
-        let k_null = c
+        self.circuit.elements[LEAKAGE].restriction = Restriction::Laminar(leakage);
+        let k_null_open = c
             .servo_valve
             .k_null(c.supply_pressure_pa, c.return_pressure_pa)
-            * (1.0 - self.state.mode_valve);
-        self.circuit.boundary_pressures_pa[SUPPLY] = supply_pa;
-        self.circuit.elements[LEAKAGE].restriction = Restriction::Laminar(leakage);
-        for e in &mut self.circuit.elements[..SERVO_EDGES] {
-            if let Restriction::SpoolEdge {
-                k_null_m3_s_pa05, ..
-            } = &mut e.restriction
-            {
-                *k_null_m3_s_pa05 = k_null;
+            * share;
+        for k in 0..systems {
+            self.circuit.boundary_pressures_pa[2 * k + SUPPLY] = supply_pa[k];
+            // the mode valve blocks the servo valve's ports, its null leakage with them
+            let k_null = k_null_open * (1.0 - self.state.mode_valves[k]);
+            let first = ELEMENTS_PER_SYSTEM * k;
+            for e in &mut self.circuit.elements[first..first + SERVO_EDGES] {
+                if let Restriction::SpoolEdge {
+                    k_null_m3_s_pa05, ..
+                } = &mut e.restriction
+                {
+                    *k_null_m3_s_pa05 = k_null;
+                }
             }
         }
+        let r = self.config.fault_reaction;
+        let lost = |k: usize| supply_pa[k] < r.mode_valve_supply_threshold_pa;
         if self.state.time_s + 1e-12 >= self.state.next_control_s {
             let s = &mut self.state;
             let sensed = s.faults.sensed_m(SENSOR, s.circuit.position_m);
-            let (gain, r) = (self.spool_gain_per_m(), self.config.fault_reaction);
+            let gain = self.spool_gain_per_m();
             let s = &mut self.state;
-            // the mode valve falls to damping on lost supply pressure, or when the monitor trips
             let tripped = s.faults.monitor.sample(
                 &r.monitor,
                 s.time_s,
@@ -368,36 +426,48 @@ impl Sha {
                 input.position_reference_m,
                 sensed,
             );
-            if tripped || supply_pa < r.mode_valve_supply_threshold_pa {
+            // the monitor's trip, or every system's supply lost, damps the surface; one system
+            // of a tandem lost (its pressure switch), the other drives on
+            if tripped || (0..systems).all(lost) {
                 s.faults.passivate(Mode::Damped, s.time_s);
+            } else if (0..systems).any(lost) {
+                s.faults.degrade(s.time_s, sensed);
             }
             let e = input.position_reference_m - sensed;
             s.spool_command = match s.faults.mode {
-                Mode::Active => (gain * e).clamp(-1.0, 1.0),
+                Mode::Active | Mode::Degraded => (gain * e).clamp(-1.0, 1.0),
                 _ => 0.0,
             };
             s.next_control_s += self.config.control.sample_period_s;
         }
         let s = &mut self.state;
-        s.spool.step(&self.config.servo_valve, dt, s.spool_command);
-        if let Some(f) = fault.filter(|f| f.kind == SPOOL_JAMMED) {
-            s.spool.position = f.severity;
-            s.spool.rate_per_s = 0.0;
+        let travel = dt / r.mode_valve_time_s;
+        let mut spools = [0.0; 2 * MAX_SYSTEMS];
+        for k in 0..systems {
+            let spool = &mut s.spools[k];
+            spool.step(&self.config.servo_valve, dt, s.spool_command);
+            if let Some(f) = fault.filter(|f| f.kind == SPOOL_JAMMED && k == 0) {
+                spool.position = f.severity;
+                spool.rate_per_s = 0.0;
+            }
+            // a system's mode valve falls to damping on its lost supply pressure, every system's
+            // when the monitor trips
+            let toward = if s.faults.mode == Mode::Damped || lost(k) {
+                1.0
+            } else {
+                0.0
+            };
+            let m = &mut s.mode_valves[k];
+            *m += (toward - *m).clamp(-travel, travel);
+            // the mode valve blocks the servo valve's ports as it opens the damping orifice
+            spools[2 * k] = spool.position * (1.0 - *m);
+            spools[2 * k + 1] = *m;
         }
-        let toward = if s.faults.mode == Mode::Damped {
-            1.0
-        } else {
-            0.0
-        };
-        let travel = dt / self.config.fault_reaction.mode_valve_time_s;
-        s.mode_valve += (toward - s.mode_valve).clamp(-travel, travel);
-        // the mode valve blocks the servo valve's ports as it opens the damping orifice
-        let spools = [s.spool.position * (1.0 - s.mode_valve), s.mode_valve];
         let op = Operating {
             omega_rad_s: 0.0,
             units: &[],
             banks: &[],
-            spools: &spools,
+            spools: &spools[..2 * systems],
             input,
         };
         let supply = self.config.central_supply;
@@ -407,22 +477,31 @@ impl Sha {
             &mut s.electrical_power_w,
             &mut s.electrical_equivalent_j,
         );
-        let ps = supply_pa;
+        // the highest system's pressure is the pumps'
+        let ps = supply_pa[..systems].iter().copied().fold(0.0, f64::max);
         let (shaft, energy) = (&mut s.shaft, &mut s.energy);
         let engine = &self.config.engine_shaft;
-        // the torque motor's current follows the spool command
-        let coils_w =
-            engine.torque_motor_full_current_power_w.unwrap_or(0.0) * s.spool_command.powi(2);
+        // each servo valve's torque motor's current follows the spool command
+        let coils_w = engine.torque_motor_full_current_power_w.unwrap_or(0.0)
+            * s.spool_command.powi(2)
+            * systems as f64;
         let mut after = |dt: f64, w: &crate::hydraulics::circuit::Powers, e: &EnergyLedger| {
             *line_power = -w.to_boundaries_w;
             *electrical = supply.electrical_w(*line_power);
             *electrical_j += *electrical * dt;
-            *flow = w.from_boundary_w[SUPPLY] / ps;
+            let mut lines = [(0.0, 0.0); MAX_SYSTEMS];
+            *flow = 0.0;
+            for k in 0..systems {
+                let delivered = w.from_boundary_w[2 * k + SUPPLY];
+                *flow += delivered / supply_pa[k];
+                lines[k] = (supply_pa[k], delivered);
+            }
             let step = BoundaryStep {
                 drive_electrical_j: 0.0,
                 coils_w,
                 pump_pressure_pa: ps,
-                lines: &[(ps, w.from_boundary_w[SUPPLY])],
+                lines: &lines[..systems],
+                pump_circuits: systems as u32,
             };
             shaft.book(engine, dt, &step, |l| add(e.heat_j(false), l.own_heat_j()));
         };
@@ -533,7 +612,7 @@ impl crate::architecture::SurfaceArchitecture for Sha {
             s.circuit.velocity_m_s,
             s.circuit.pressures_pa[A],
             s.circuit.pressures_pa[B],
-            s.spool.position,
+            s.spools[0].position,
             s.supply_flow_m3_s,
             s.line_power_w,
             s.electrical_power_w,
@@ -594,17 +673,22 @@ impl crate::architecture::SurfaceArchitecture for Sha {
         if !state.faults.monitor.is_finite() {
             return Err("corrupt state: the monitor's values not finite".into());
         }
-        // the two chamber nodes, A (0) and B (1), are the circuit's first
-        let finite = state.circuit.is_finite(B + 1)
+        // each system's two chamber nodes are the circuit's
+        let nodes = NODES_PER_SYSTEM * self.config.installation.hydraulic_systems as usize;
+        let finite = state.circuit.is_finite(nodes)
             && [
                 state.time_s,
-                state.spool.position,
-                state.spool.rate_per_s,
                 state.next_control_s,
-                state.mode_valve,
                 state.faults.monitor.model_position_m,
             ]
             .iter()
+            .chain(&state.mode_valves)
+            .chain(
+                state
+                    .spools
+                    .iter()
+                    .flat_map(|s| [&s.position, &s.rate_per_s]),
+            )
             .all(|v| v.is_finite())
             && state.faults.is_valid(|f| crate::fault::check(FAULTS, f));
         if !finite {

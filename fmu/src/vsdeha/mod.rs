@@ -263,9 +263,8 @@ impl Vsdeha {
                 sensed,
             );
             let inverter = s.faults.is(INVERTER_TRIP);
-            if tripped || inverter {
-                s.faults.passivate(Mode::Locked, t);
-            }
+            s.faults
+                .react_to_drive(tripped, inverter, r.motor_channels, Mode::Locked, t, sensed);
         }
         let mut demand: FlowDemand = s.controller.step(
             &cfg.control.position,
@@ -574,7 +573,8 @@ impl crate::architecture::SurfaceArchitecture for Vsdeha {
             }
             self.check_fault(f)?;
         }
-        let share = crate::fault::torque_share(fault, MOTOR_TORQUE_LOSS, INVERTER_TRIP);
+        let channels = self.config.fault_reaction.map_or(1, |r| r.motor_channels);
+        let share = crate::fault::torque_share(fault, MOTOR_TORQUE_LOSS, INVERTER_TRIP, channels);
         let mut drive = self.state.drive.clone();
         drive.set_torque_available(share)?;
         self.state.drive = drive;
