@@ -8,6 +8,7 @@ use crate::scenario::{table_value, RollTurn};
 use crate::simulation::{Aircraft, Observation};
 use crate::surfaces::{Surface, Surfaces};
 use crate::trim::{trim, Trim};
+use crate::turbulence::Dryden;
 
 /// The four elevon actuators (LOE, LIE, RIE, ROE): commands and hinge moments in, deflections
 /// out, over one co-simulation step.
@@ -97,6 +98,7 @@ pub struct Flight {
     pub scenario: RollTurn,
     others: [IdealActuator; 4],
     pub deflections: Surfaces,
+    turbulence: Option<Dryden>,
 }
 
 /// The surfaces the harness never replaces: canards and rudder keep the ideal actuator.
@@ -118,6 +120,7 @@ impl Flight {
             .map(|s| ideal_for(&data, s, dt, t.surfaces.get(s)));
         let thrust = t.throttle * data.engine.max_thrust_n;
         let aircraft = Aircraft::new(data, t.state, thrust);
+        let turbulence = scenario.turbulence.map(Dryden::new);
         Ok(Flight {
             aircraft,
             fcs,
@@ -125,6 +128,7 @@ impl Flight {
             scenario,
             others,
             deflections: t.surfaces,
+            turbulence,
         })
     }
 
@@ -210,6 +214,11 @@ impl Flight {
             for (i, s) in OTHERS.iter().enumerate() {
                 let v = self.others[i].step(dt, commands.get(*s));
                 self.deflections.set(*s, v);
+            }
+            if let Some(turbulence) = &mut self.turbulence {
+                let span = self.aircraft.data.geometry.span_m;
+                self.aircraft.gust =
+                    turbulence.step(dt, obs.condition.airspeed_m_s, obs.altitude_m, span);
             }
             self.aircraft.step(dt, &self.deflections, pilot.throttle);
         }

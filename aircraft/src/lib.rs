@@ -2,7 +2,8 @@
 //! studies: six-degree-of-freedom rigid body, ISA atmosphere, engine with a lag, ADMIRE 4.1's
 //! aerodynamic data as tables over Mach and α ([`tables`], [`aero`]), surface hinge moments by
 //! the USAF DATCOM method ([`hinge`], [`surface_hinge`]), a trim routine, and an ADMIRE-style
-//! flight-control system. Data in `resources/aircraft/*.toml`.
+//! flight-control system, and Dryden turbulence ([`turbulence`]). Data in
+//! `resources/aircraft/*.toml`.
 
 pub mod aero;
 pub mod atmosphere;
@@ -21,6 +22,7 @@ pub mod surfaces;
 pub mod tables;
 pub mod toml_file;
 pub mod trim;
+pub mod turbulence;
 
 pub use data::AircraftData;
 pub use surfaces::{Surface, Surfaces};

@@ -99,6 +99,9 @@ pub struct RollTurn {
     /// the manoeuvres, in time order and apart (none: the whole flight is one)
     #[serde(default, rename = "manoeuvre")]
     pub manoeuvres: Vec<Manoeuvre>,
+    /// Dryden turbulence (none: calm air)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turbulence: Option<crate::turbulence::TurbulenceConfig>,
 }
 
 impl RollTurn {

@@ -6,6 +6,7 @@ use crate::data::AircraftData;
 use crate::engine::Engine;
 use crate::rigid_body::{body_acceleration, rk4_step, Inertia, RigidState};
 use crate::surfaces::Surfaces;
+use crate::turbulence::Gust;
 use nalgebra::Vector3;
 
 #[derive(Debug, Clone)]
@@ -15,6 +16,8 @@ pub struct Aircraft {
     pub state: RigidState,
     pub engine: Engine,
     pub time_s: f64,
+    /// the turbulence the aircraft flies in now (none: calm air)
+    pub gust: Gust,
 }
 
 /// Derived quantities of the present state.
@@ -57,25 +60,39 @@ impl Aircraft {
             state,
             engine,
             time_s: 0.0,
+            gust: Gust::default(),
         }
     }
 
-    /// Aerodynamic and thrust force and moment at a state.
+    /// Aerodynamic and thrust force and moment at a state, in calm air.
     pub fn loads(
         data: &AircraftData,
         s: &RigidState,
         d: &Surfaces,
         thrust_n: f64,
     ) -> (Vector3<f64>, Vector3<f64>, FlightCondition) {
+        Self::loads_in(data, s, d, thrust_n, &Gust::default())
+    }
+
+    /// As [`Aircraft::loads`] in a gust: as ADMIRE 4.1's aircraft block takes its disturbances,
+    /// the gust velocities add to the body velocity for the aerodynamic condition and the rotary
+    /// gust to the roll rate for the rate terms (admire_main.c).
+    pub fn loads_in(
+        data: &AircraftData,
+        s: &RigidState,
+        d: &Surfaces,
+        thrust_n: f64,
+        gust: &Gust,
+    ) -> (Vector3<f64>, Vector3<f64>, FlightCondition) {
         let air = isa(-s.position_ned_m.z);
         let fc = aero::condition(
-            &s.velocity_body_m_s,
+            &(s.velocity_body_m_s + gust.velocity_body_m_s),
             air.density_kg_m3,
             air.speed_of_sound_m_s,
         );
         // The α̇ terms need α̇ = (u·ẇ − w·u̇)/(u² + w²), which depends on the force they change;
         // the force is linear in α̇, so one evaluation without and one per unit α̇ solve it
-        let omega = &s.rate_body_rad_s;
+        let omega = &(s.rate_body_rad_s + Vector3::new(gust.roll_rate_rad_s, 0.0, 0.0));
         let (f0, m0) = aero::forces(data, &fc, omega, 0.0, d);
         let (f1, m1) = aero::forces(data, &fc, omega, 1.0, d);
         let v = &s.velocity_body_m_s;
@@ -96,7 +113,7 @@ impl Aircraft {
 
     pub fn observe(&self, d: &Surfaces) -> Observation {
         let s = &self.state;
-        let (f, _, fc) = Self::loads(&self.data, s, d, self.engine.thrust_n);
+        let (f, _, fc) = Self::loads_in(&self.data, s, d, self.engine.thrust_n, &self.gust);
         let (roll, pitch, yaw) = s.euler();
         let v_ned = s.attitude.transform_vector(&s.velocity_body_m_s);
         let (sa, ca) = fc.alpha_rad.sin_cos();
@@ -120,9 +137,9 @@ impl Aircraft {
     /// Advances `dt` with surface deflections and throttle held.
     pub fn step(&mut self, dt: f64, d: &Surfaces, throttle: f64) {
         let thrust = self.engine.thrust_n;
-        let data = &self.data;
+        let (data, gust) = (&self.data, &self.gust);
         self.state = rk4_step(&self.state, &self.inertia, crate::G, dt, |s| {
-            let (f, m, _) = Self::loads(data, s, d, thrust);
+            let (f, m, _) = Self::loads_in(data, s, d, thrust, gust);
             (f, m)
         });
         self.engine.step(dt, throttle);
@@ -132,7 +149,7 @@ impl Aircraft {
     pub fn hinge_moments(&self, d: &Surfaces) -> Surfaces {
         let air = isa(-self.state.position_ned_m.z);
         let fc = aero::condition(
-            &self.state.velocity_body_m_s,
+            &(self.state.velocity_body_m_s + self.gust.velocity_body_m_s),
             air.density_kg_m3,
             air.speed_of_sound_m_s,
         );

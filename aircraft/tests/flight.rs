@@ -231,3 +231,43 @@ fn the_alpha_rate_in_the_loads_is_the_one_they_produce() {
     assert!((fa - f).norm() <= 1e-9 * f.norm(), "{fa} vs {f}");
     assert!((ma - m).norm() <= 1e-9 * m.norm().max(1.0), "{ma} vs {m}");
 }
+
+/// Through moderate Dryden turbulence (MIL-F-8785C, about 3.2 m/s rms at 1000 m) the FCS
+/// still holds level flight with zero stick, within 50 m over a minute, while the gusts shake
+/// the elevons: the LOE's hinge moment, steady in calm air, now spreads by more than 5 % of its
+/// mean (a gust's 3 m/s on the 170 m/s airspeed moves α by about 1°). Calm air stays calm.
+#[test]
+fn through_turbulence_it_holds_level_flight_and_shakes_the_elevons() {
+    let d = data();
+    let fly = |turbulence| {
+        let mut s = scenario(0.0, 60.0, true);
+        s.turbulence = turbulence;
+        let mut f = Flight::new(d.clone(), s).unwrap();
+        let h0 = f.trim.altitude_m;
+        let mut el = IdealElevons::new(&d, 1e-3, &f.trim);
+        let (mut worst, mut hinge) = (0.0f64, Vec::new());
+        f.run(&mut el, |s| {
+            worst = worst.max((s.obs.altitude_m - h0).abs());
+            hinge.push(s.hinge_moments.get(aircraft::Surface::LeftOuterElevon));
+        })
+        .unwrap();
+        let mean = hinge.iter().sum::<f64>() / hinge.len() as f64;
+        let spread =
+            (hinge.iter().map(|h| (h - mean).powi(2)).sum::<f64>() / hinge.len() as f64).sqrt();
+        (worst, spread / mean.abs())
+    };
+    let (calm_worst, calm_spread) = fly(None);
+    let (worst, spread) = fly(Some(aircraft::turbulence::TurbulenceConfig {
+        intensity: aircraft::turbulence::Intensity::Moderate,
+        seed: 1,
+    }));
+    assert!(
+        calm_spread < 1e-3 && calm_worst < 1.0,
+        "{calm_spread} {calm_worst} m"
+    );
+    assert!(worst < 50.0, "altitude strayed {worst} m");
+    assert!(
+        spread > 0.05,
+        "the LOE's hinge moment spreads {spread} of its mean"
+    );
+}
