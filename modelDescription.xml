@@ -86,8 +86,8 @@
     <!-- index 1 --><ScalarVariable name="deflection_command" valueReference="0" causality="input" variability="continuous" description="surface deflection command, trailing edge down positive; outside [deflection_min, deflection_max] it is clamped (warning)">
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
-    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
-      <Real unit="N.m" min="-37952.0" max="37952.0" start="0.0"/>
+    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; beyond what the actuator resists at the present lever arm the surface blows back through its reliefs; refused beyond twice that">
+      <Real unit="N.m" min="-75904.0" max="75904.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 pump_unit_lost: one pump unit delivers nothing: its valve stays at rest (open, the unit recirculating) whatever its command (severity: the unit, 1 to the number of units (smallest first)); 2 motor_torque_loss: the motor gives only part of its torque limit (a duplex channel or winding lost) (severity: the share of torque left, 0 to 1); 3 inverter_trip: an inverter trips: a simplex motor gives no torque and the shaft coasts; a duplex loses the tripped channel's share (severity: none, 0); 4 sensor_biased: the rod position sensor reads off by a constant (severity: the bias, m at the rod, -0.05 to 0.05); 5 sensor_frozen: the rod position sensor holds the reading it had when the fault began (severity: none, 0) (README &quot;Faults&quot;)">
       <Integer min="0" max="5" start="0"/>

@@ -86,8 +86,8 @@
     <!-- index 1 --><ScalarVariable name="deflection_command" valueReference="0" causality="input" variability="continuous" description="surface deflection command, trailing edge down positive; outside [deflection_min, deflection_max] it is clamped (warning)">
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
-    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
-      <Real unit="N.m" min="-46163.52" max="46163.52" start="0.0"/>
+    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; beyond what the actuator resists at the present lever arm the surface blows back through its reliefs; refused beyond twice that">
+      <Real unit="N.m" min="-92327.04" max="92327.04" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 supply_lost: the hydraulic system fails: the middle and highest lines fall to the lowest's pressure (severity: none, 0); 2 valve_stuck_closed: one seat valve stays closed whatever its command (severity: the valve, 1 to 12 (3·chamber + line + 1)); 3 valve_stuck_open: one seat valve stays open whatever its command (severity: the valve, 1 to 12 (3·chamber + line + 1)); 4 sensor_biased: the rod position sensor reads off by a constant (severity: the bias, m at the rod, -0.05 to 0.05); 5 sensor_frozen: the rod position sensor holds the reading it had when the fault began (severity: none, 0) (README &quot;Faults&quot;)">
       <Integer min="0" max="5" start="0"/>

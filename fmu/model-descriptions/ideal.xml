@@ -86,8 +86,8 @@
     <!-- index 1 --><ScalarVariable name="deflection_command" valueReference="0" causality="input" variability="continuous" description="surface deflection command, trailing edge down positive; outside [deflection_min, deflection_max] it is clamped (warning)">
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
-    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm">
-      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
+    <!-- index 2 --><ScalarVariable name="hinge_moment" valueReference="1" causality="input" variability="continuous" description="aerodynamic hinge moment on the surface, positive opposing positive deflection; beyond what the actuator resists at the present lever arm the surface blows back through its reliefs; refused beyond twice that">
+      <Real unit="N.m" min="-2000000.0" max="2000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 --><ScalarVariable name="fault" valueReference="2" causality="input" variability="discrete" description="the fault in force, settable at any time: 0 none; 1 jammed: the surface stays where it is whatever the command (severity: none, 0); 2 runaway: the surface runs at its rate limit to a rod position whatever the command (severity: where it runs to, a fraction of the stroke, 0 to 1) (README &quot;Faults&quot;)">
       <Integer min="0" max="2" start="0"/>

@@ -458,20 +458,20 @@ fn sha_electrical_equivalent_is_line_power_over_the_central_supply() {
 
 /// The SHA FMU's hinge-moment limit follows the parameters in force, not the file: the supply
 /// on the piston through the lever arm, 21 MPa × 2.65e-3 m² × 0.05 m/rad = 2782.5 N·m as
-/// shipped; with the supply set to 10 MPa it falls to 1325 N·m, and 2000 N·m, accepted
-/// before, is refused.
+/// shipped, taken up to twice that (blowing back beyond it); with the supply set to 10 MPa it
+/// falls to 1325 N·m, and 4000 N·m, accepted before, is refused.
 #[test]
 fn the_sha_hinge_moment_limit_follows_the_supply_pressure_in_force() {
     use vsdeha::fmi::model::FmuModel;
     use vsdeha::fmi::surface::vr;
     let mut fmu = vsdeha::sha::fmu::ShaFmu::load(&resources()).unwrap();
     assert!((fmu.hinge_moment_limit_nm() - 2782.5).abs() < 1e-6);
-    assert!(fmu.set_real(vr::HINGE_MOMENT, 2000.0).is_ok());
+    assert!(fmu.set_real(vr::HINGE_MOMENT, 4000.0).is_ok());
     fmu.set_real(vr::HINGE_MOMENT, 0.0).unwrap();
     fmu.set_real(305, 10.0e6).unwrap();
     assert!((fmu.hinge_moment_limit_nm() - 1325.0).abs() < 1e-6);
-    assert!(fmu.set_real(vr::HINGE_MOMENT, 2000.0).is_err());
-    assert!(fmu.set_real(vr::HINGE_MOMENT, 1300.0).is_ok());
+    assert!(fmu.set_real(vr::HINGE_MOMENT, 4000.0).is_err());
+    assert!(fmu.set_real(vr::HINGE_MOMENT, 2600.0).is_ok());
 }
 
 /// Every elevon position loop follows one design rule (resources/requirements/elevon-actuator.toml):

@@ -67,6 +67,10 @@ pub mod vr {
 
 /// Largest lever arm a surface may be given, m/rad (the declared range of `lever_arm`).
 const LEVER_ARM_MAX_M: f64 = 1.0;
+/// The hinge moment taken, as a multiple of what the actuator resists: beyond its reliefs'
+/// opening force the surface blows back through them (the SHA's through its servo valve); past
+/// twice that the attachment's strength would decide, which is not modelled (ours).
+pub const BLOW_BACK_FACTOR: f64 = 2.0;
 /// Largest command magnitude that means anything for a control surface, rad.
 const COMMAND_LIMIT_RAD: f64 = std::f64::consts::FRAC_PI_2;
 
@@ -175,7 +179,7 @@ fn common_variables<M: ActuatorModel>(k: &SurfaceKinematics, hinge_limit_nm: f64
     let faults = M::Architecture::fault_kinds().len() as f64;
     vec![
         Variable::real("deflection_command", DEFLECTION_COMMAND, Input, "rad", "surface deflection command, trailing edge down positive; outside [deflection_min, deflection_max] it is clamped (warning)").start(0.0).display("deg").range(-COMMAND_LIMIT_RAD, COMMAND_LIMIT_RAD),
-        Variable::real("hinge_moment", HINGE_MOMENT, Input, "N.m", "aerodynamic hinge moment on the surface, positive opposing positive deflection; refused beyond what the actuator can resist at the present lever arm").start(0.0).range(-hinge_limit_nm, hinge_limit_nm),
+        Variable::real("hinge_moment", HINGE_MOMENT, Input, "N.m", "aerodynamic hinge moment on the surface, positive opposing positive deflection; beyond what the actuator resists at the present lever arm the surface blows back through its reliefs; refused beyond twice that").start(0.0).range(-hinge_limit_nm, hinge_limit_nm),
         Variable::integer("fault", FAULT, Input, fault_description::<M>()).start(0.0).range(0.0, faults),
         Variable::real("fault_severity", FAULT_SEVERITY, Input, "", "the fault's size, in the unit its entry in `fault` names (checked against the fault's range when the step runs)").start(0.0),
         Variable::integer("actuator_mode", ACTUATOR_MODE, Output, "what the actuator does: 0 its normal loop, 1 a degraded one, 2 damped (chambers joined through a damping orifice, the surface floats), 3 locked (valves shut, the surface held)"),
@@ -376,7 +380,8 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
             M::Architecture::surface(&config),
             &resources.join(config_file),
         )?;
-        let hinge_limit = M::Architecture::max_rod_force_n(&config) * LEVER_ARM_MAX_M;
+        let hinge_limit =
+            M::Architecture::max_rod_force_n(&config) * LEVER_ARM_MAX_M * BLOW_BACK_FACTOR;
         let mut variables = common_variables::<M>(&kinematics, hinge_limit);
         let rows = M::table();
         variables.extend(rows.iter().map(|r| match r.parameter_value(&config) {
@@ -504,8 +509,8 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
     }
 
     /// Checks the declared range; the command is then clamped to the surface limits and the
-    /// hinge moment refused beyond what the actuator, as the parameters in force make it, can
-    /// resist at the present lever arm.
+    /// hinge moment refused beyond twice what the actuator, as the parameters in force make it,
+    /// resists at the present lever arm ([`BLOW_BACK_FACTOR`]).
     fn set_value(&mut self, vr: u32, t: VarType, v: f64) -> SetOutcome {
         let var = *self
             .variable(vr, t)
@@ -531,10 +536,10 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
                 }
             }
             vr::HINGE_MOMENT => {
-                let limit = self.hinge_moment_limit_nm();
+                let limit = self.hinge_moment_limit_nm() * BLOW_BACK_FACTOR;
                 if v.abs() > limit {
                     return Err(format!(
-                        "hinge_moment {v} N·m is beyond what the actuator can resist at this lever arm ({limit:.1} N·m)"
+                        "hinge_moment {v} N·m is beyond twice what the actuator resists at this lever arm ({limit:.1} N·m): the attachment, not modelled, would decide"
                     ));
                 }
                 self.hinge_moment_nm = v;
