@@ -162,6 +162,10 @@ impl Flight {
         } else {
             (0.0, 1.0)
         };
+        // the longitudinal stick on top, as pitch rate and as the load factor it pulls
+        let stick_q = table_value(&p.pitch_rate_deg_s, t).to_radians();
+        let (pitch_rate, load_factor) =
+            (pitch_rate + stick_q, load_factor + v * stick_q / crate::G);
         PilotCommand {
             roll_rate_rad_s: roll_rate,
             pitch_rate_rad_s: pitch_rate,

@@ -14,6 +14,7 @@ pub mod fcs;
 pub mod flight;
 pub mod hinge;
 pub mod ideal_actuator;
+pub mod mission;
 pub mod rigid_body;
 pub mod scenario;
 pub mod simulation;

@@ -41,6 +41,10 @@ pub struct Pilot {
     /// roll-rate command per degree of bank error, 1/s (with bank_deg only)
     #[serde(default)]
     pub bank_gain_per_s: Option<f64>,
+    /// longitudinal stick as pitch-rate command, deg/s, added to the altitude hold's pull
+    /// (a pitch doublet, say)
+    #[serde(default)]
+    pub pitch_rate_deg_s: TimeTable,
     /// full lateral stick: ADMIRE's 80 N ≙ 180°/s; the pilot uses up to this, deg/s
     pub max_roll_rate_deg_s: f64,
     pub hold_altitude: bool,
@@ -49,6 +53,42 @@ pub struct Pilot {
     pub altitude_gain_per_s: f64,
     #[serde(default = "default_climb_gain")]
     pub climb_rate_gain_per_s: f64,
+}
+
+impl Pilot {
+    /// The stick is flown from `roll_rate_deg_s` or from `bank_deg` with `bank_gain_per_s`,
+    /// never both; on a mistake, the key to name and what is wrong with it.
+    pub fn check(&self) -> Result<(), (&'static str, String)> {
+        match (
+            self.roll_rate_deg_s.is_empty(),
+            self.bank_deg.is_empty(),
+            self.bank_gain_per_s,
+        ) {
+            (false, true, None) | (true, false, Some(_)) => Ok(()),
+            (false, _, _) => {
+                let key = if self.bank_deg.is_empty() {
+                    "bank_gain_per_s"
+                } else {
+                    "bank_deg"
+                };
+                Err((
+                    key,
+                    format!(
+                        "field 'pilot.{key}' is not read when the stick is flown from pilot.roll_rate_deg_s: give one or the other"
+                    ),
+                ))
+            }
+            (true, true, _) => Err((
+                "[pilot]",
+                "[pilot] needs roll_rate_deg_s (the stick) or bank_deg with bank_gain_per_s"
+                    .to_string(),
+            )),
+            (true, false, None) => Err((
+                "bank_deg",
+                "field 'pilot.bank_deg' needs pilot.bank_gain_per_s".to_string(),
+            )),
+        }
+    }
 }
 
 fn default_altitude_gain() -> f64 {
@@ -131,38 +171,12 @@ impl RollTurn {
                 .position(|l| l.trim_start().starts_with(key))
                 .map_or(0, |i| i + 1)
         };
-        let p = &s.pilot;
-        match (
-            p.roll_rate_deg_s.is_empty(),
-            p.bank_deg.is_empty(),
-            p.bank_gain_per_s,
-        ) {
-            (false, true, None) | (true, false, Some(_)) => {}
-            (false, _, _) => {
-                let key = if p.bank_deg.is_empty() {
-                    "bank_gain_per_s"
-                } else {
-                    "bank_deg"
-                };
-                return Err(format!(
-                    "{}: line {}: field 'pilot.{key}' is not read when the stick is flown from pilot.roll_rate_deg_s: give one or the other",
-                    path.display(),
-                    line_of(key)
-                ));
-            }
-            (true, true, _) => {
-                return Err(format!(
-                "{}: [pilot] needs roll_rate_deg_s (the stick) or bank_deg with bank_gain_per_s",
-                path.display()
-            ))
-            }
-            (true, false, None) => {
-                return Err(format!(
-                    "{}: line {}: field 'pilot.bank_deg' needs pilot.bank_gain_per_s",
-                    path.display(),
-                    line_of("bank_deg")
-                ))
-            }
+        if let Err((key, message)) = s.pilot.check() {
+            return Err(if key == "[pilot]" {
+                format!("{}: {message}", path.display())
+            } else {
+                format!("{}: line {}: {message}", path.display(), line_of(key))
+            });
         }
         let mut end = 0.0;
         for m in &s.manoeuvres {

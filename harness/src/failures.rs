@@ -164,7 +164,8 @@ impl ElevonActuators for Failing<'_> {
 
 const PREROLL_S: f64 = 1.0;
 
-fn mode_name(mode: i32) -> &'static str {
+/// The FMU's `actuator_mode` by name.
+pub fn mode_name(mode: i32) -> &'static str {
     match mode {
         0 => "active",
         1 => "degraded",

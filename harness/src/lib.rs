@@ -7,6 +7,7 @@ pub mod design;
 pub mod failures;
 pub mod fmu_elevons;
 pub mod fuzz;
+pub mod mission;
 pub mod motor_report;
 pub mod package;
 pub mod plots;

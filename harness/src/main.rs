@@ -1,8 +1,8 @@
 //! `vsdeha`: run bench scenarios, regenerate pump curves and maps, package the FMUs.
 
 use vsdeha_harness::{
-    aircraft_report, bench, default_resources, design, failures, fuzz, motor_report, package,
-    pumps, response, roll_turn, sizing, timing,
+    aircraft_report, bench, default_resources, design, failures, fuzz, mission, motor_report,
+    package, pumps, response, roll_turn, sizing, timing,
 };
 
 use clap::{Parser, Subcommand};
@@ -55,6 +55,9 @@ enum Command {
     /// The roll-turn with one elevon's actuator failed, every fault of every actuator: an FMEA
     /// table (fmea.json, fmea.csv, fmea.md) and each case's failed elevon and aircraft
     Failures(failures::FailuresArgs),
+    /// A mission of segments (a sortie of about an hour by default) flown with each elevon
+    /// actuator: energies per segment and surface, standby and motion, a chart against time
+    Mission(mission::MissionArgs),
 }
 
 #[derive(clap::Args)]
@@ -80,6 +83,7 @@ fn main() -> ExitCode {
         Command::Package(a) => package::run(&resources, a),
         Command::RollTurn(a) => roll_turn::run(&resources, a).map(|_| ()),
         Command::Failures(a) => failures::run(&resources, a).map(|_| ()),
+        Command::Mission(a) => mission::run(&resources, a).map(|_| ()),
         Command::Timing(a) => timing::run(&resources, a),
         Command::Fuzz(a) => fuzz::run(&resources, a),
         Command::Sizing(a) => sizing::run(&resources, a.json),

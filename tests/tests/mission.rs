@@ -1,0 +1,65 @@
+//! `vsdeha mission` on a packaged FMU: the short mission (resources/missions/short.toml, a calm
+//! hold, a roll and pitch doublets in moderate turbulence, an approach at Mach 0.3) flown with
+//! the SHA. Every segment is flown to its end; each surface's segment energies add up to its
+//! mission energy at each boundary (the segments share their ends); the timeseries has one row
+//! per output interval; summary.json has the keys a user reads; and a second flight gives the
+//! same timeseries byte for byte.
+
+use vsdeha_harness::mission::{run, MissionArgs};
+use vsdeha_tests::{packaged, resources};
+
+#[test]
+fn a_mission_books_every_segment_and_repeats_itself() {
+    let sha = packaged("sha");
+    let fly = |out: &std::path::Path| {
+        let _ = std::fs::remove_dir_all(out);
+        run(
+            &resources(),
+            MissionArgs {
+                mission: resources().join("missions/short.toml"),
+                actuators: vec![sha.to_string_lossy().into_owned()],
+                out: out.to_path_buf(),
+            },
+        )
+        .expect("the mission")
+    };
+    let base = std::env::temp_dir().join(format!("vsdeha-mission-{}", std::process::id()));
+    let (a, b) = (base.join("a"), base.join("b"));
+    let runs = fly(&a);
+    assert_eq!(runs.len(), 1);
+    let r = &runs[0];
+    assert!(r.completed, "{:?}", r.error);
+    assert_eq!(r.segments.len(), 4);
+    assert!((r.flown_s - 62.0).abs() < 1e-9, "{} s", r.flown_s);
+    for (surface, whole) in &r.surfaces {
+        let total = whole.energy_j.hydraulic_input.expect("the SHA reports it");
+        let sum: f64 = r
+            .segments
+            .iter()
+            .map(|s| s.surfaces[surface].energy_hydraulic_input_j.unwrap())
+            .sum();
+        assert!(
+            (sum - total).abs() <= 1e-9 * total.abs().max(1.0),
+            "{surface}: segments {sum} J, mission {total} J"
+        );
+        assert!(r.segments.iter().all(|s| s.completed));
+    }
+    let series = std::fs::read_to_string(a.join("sha/timeseries.csv")).unwrap();
+    assert_eq!(series.lines().count(), 1 + 620);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(a.join("summary.json")).unwrap()).unwrap();
+    let seg = &json["runs"][0]["segments"][1];
+    assert_eq!(seg["name"], "roll");
+    assert!(json["duration_s"].is_number() && seg["duration_s"].is_number());
+    for key in [
+        "energy_hydraulic_input_j",
+        "energy_electrical_j",
+        "energy_engine_shaft_j",
+    ] {
+        assert!(seg["surfaces"]["LOE"][key].is_number(), "{key}");
+    }
+    assert_eq!(json["runs"][0]["completed"], true);
+    fly(&b);
+    let again = std::fs::read_to_string(b.join("sha/timeseries.csv")).unwrap();
+    assert!(series == again, "the second flight differs");
+}
