@@ -187,9 +187,15 @@ impl Flight {
             let t = k as f64 * dt;
             let obs = self.aircraft.observe(&self.deflections);
             let pilot = self.pilot(t, &obs);
-            let commands = self
-                .fcs
-                .step(dt, &pilot, &obs, &self.aircraft.state.rate_body_rad_s);
+            let mut commands =
+                self.fcs
+                    .step(dt, &pilot, &obs, &self.aircraft.state.rate_body_rad_s);
+            // the flight control commands no surface past its travel
+            for s in Surface::ALL {
+                let d = self.aircraft.data.surface(s);
+                let c = commands.get(s);
+                commands.set(s, c.clamp(d.min_deg.to_radians(), d.max_deg.to_radians()));
+            }
             let hinge = self.aircraft.hinge_moments(&self.deflections);
             if k % every == 0 {
                 let elevon_energy = elevons.energies()?;
