@@ -173,21 +173,7 @@ pub fn run_one(
     let started = std::time::Instant::now();
     let mut flight = Flight::new(data.clone(), scenario.clone())?;
     let dt = scenario.step_s;
-    let trim_cmd = Surface::ELEVONS.map(|s| flight.trim.surfaces.get(s));
-    let trim_hinge = {
-        let h = flight.aircraft.hinge_moments(&flight.trim.surfaces);
-        Surface::ELEVONS.map(|s| h.get(s))
-    };
-    let inertias = Surface::ELEVONS.map(|s| data.hinge_inertia_kg_m2(s));
-    let mut elevons = FmuElevons::new(
-        &spec.path,
-        &spec.parameters,
-        inertias,
-        trim_cmd,
-        trim_hinge,
-        dt,
-        1.0,
-    )?;
+    let mut elevons = FmuElevons::at_trim(&spec.path, &spec.parameters, &flight, dt, 1.0)?;
     let mut rows: Vec<Sample> = Vec::new();
     flight.run(&mut elevons, |s| {
         rows.push(*s);

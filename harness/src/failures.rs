@@ -286,21 +286,8 @@ fn fly(
 ) -> Result<(Case, Vec<Sample>), String> {
     let started = std::time::Instant::now();
     let mut flight = Flight::new(data.clone(), scenario.clone())?;
-    let trim_cmd = Surface::ELEVONS.map(|s| flight.trim.surfaces.get(s));
-    let trim_hinge = {
-        let h = flight.aircraft.hinge_moments(&flight.trim.surfaces);
-        Surface::ELEVONS.map(|s| h.get(s))
-    };
-    let inertias = Surface::ELEVONS.map(|s| data.hinge_inertia_kg_m2(s));
-    let mut elevons = FmuElevons::new(
-        &p.spec.path,
-        &p.parameters,
-        inertias,
-        trim_cmd,
-        trim_hinge,
-        scenario.step_s,
-        PREROLL_S,
-    )?;
+    let dt = scenario.step_s;
+    let mut elevons = FmuElevons::at_trim(&p.spec.path, &p.parameters, &flight, dt, PREROLL_S)?;
     let mut rows: Vec<Sample> = Vec::new();
     let result = {
         let mut failing = Failing {

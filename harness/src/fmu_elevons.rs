@@ -109,6 +109,30 @@ impl FmuElevons {
         Self::named(fmu, parameters, &starts, dt, preroll_s)
     }
 
+    /// As [`FmuElevons::new`], the four elevons held at `flight`'s trim: its commands and the
+    /// hinge moments there, each surface's inertia from the aircraft's data.
+    pub fn at_trim(
+        fmu: &Path,
+        parameters: &[(String, f64)],
+        flight: &aircraft::flight::Flight,
+        dt: f64,
+        preroll_s: f64,
+    ) -> Result<Self, String> {
+        use aircraft::Surface;
+        let trim = &flight.trim.surfaces;
+        let h = flight.aircraft.hinge_moments(trim);
+        let data = &flight.aircraft.data;
+        Self::new(
+            fmu,
+            parameters,
+            Surface::ELEVONS.map(|s| data.hinge_inertia_kg_m2(s)),
+            Surface::ELEVONS.map(|s| trim.get(s)),
+            Surface::ELEVONS.map(|s| h.get(s)),
+            dt,
+            preroll_s,
+        )
+    }
+
     /// As [`FmuElevons::new`], one instance per start (a bench of one actuator, say).
     pub fn named(
         fmu: &Path,

@@ -130,19 +130,8 @@ fn fly(
     let io = |e: std::io::Error| format!("{}: {e}", path.display());
     writeln!(csv, "{}", header()).map_err(io)?;
     let first = Flight::new(data.clone(), mission.scenarios[0].clone())?;
-    let trim_cmd = Surface::ELEVONS.map(|s| first.trim.surfaces.get(s));
-    let h = first.aircraft.hinge_moments(&first.trim.surfaces);
-    let trim_hinge = Surface::ELEVONS.map(|s| h.get(s));
-    let inertias = Surface::ELEVONS.map(|s| data.hinge_inertia_kg_m2(s));
-    let mut elevons = FmuElevons::new(
-        &spec.path,
-        &spec.parameters,
-        inertias,
-        trim_cmd,
-        trim_hinge,
-        mission.file.step_s,
-        PREROLL_S,
-    )?;
+    let dt = mission.file.step_s;
+    let mut elevons = FmuElevons::at_trim(&spec.path, &spec.parameters, &first, dt, PREROLL_S)?;
     let (mut times, mut series): (Vec<f64>, Vec<Cumulative>) = (vec![], vec![]);
     let mut segments = Vec::new();
     let (mut t0, mut error) = (0.0, None);
@@ -469,7 +458,12 @@ pub fn run(resources: &Path, a: MissionArgs) -> Result<Vec<Run>, String> {
     )?;
     let md = markdown(&runs, &mission);
     write("summary.md", md.clone())?;
-    if let Err(e) = chart(&a.out, &runs, &mission) {
+    let name = a
+        .mission
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("mission");
+    if let Err(e) = chart(&a.out, &runs, name) {
         eprintln!("warning: no energy chart: {e}");
     }
     println!(
@@ -489,7 +483,7 @@ pub fn run(resources: &Path, a: MissionArgs) -> Result<Vec<Run>, String> {
 
 /// The four elevons' engine-shaft energy against time, every actuator on one chart (its
 /// electrical energy where it reports no shaft), in kJ, at most about 2000 points each.
-fn chart(out: &Path, runs: &[Run], mission: &Mission) -> Result<(), String> {
+fn chart(out: &Path, runs: &[Run], mission_name: &str) -> Result<(), String> {
     let mut series = Vec::new();
     for r in runs {
         let path = out.join(&r.actuator).join("timeseries.csv");
@@ -538,8 +532,8 @@ fn chart(out: &Path, runs: &[Run], mission: &Mission) -> Result<(), String> {
     line_chart(
         &out.join("energy"),
         &format!(
-            "{}: the four elevons' engine-shaft energy",
-            mission.file.description
+            "{}: the four elevons' energy at the engine shaft",
+            mission_name
         ),
         "time [min]",
         "energy [kJ]",
