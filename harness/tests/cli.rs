@@ -471,3 +471,21 @@ fn failures_refuses_an_unknown_surface_fault_or_severity_before_flying() {
     );
     assert!(!d.join("fmea.json").exists());
 }
+
+#[test]
+fn mission_refuses_a_missing_file_and_an_unknown_manoeuvre_before_flying() {
+    let d = scratch("mission-refused");
+    let out = path(&d);
+    refused(
+        &["mission", "--mission", "nowhere.toml", "--out", out],
+        &["nowhere.toml"],
+    );
+    let text = std::fs::read_to_string(resources().join("missions/short.toml")).unwrap();
+    let bad = d.join("bad.toml");
+    std::fs::write(&bad, text.replacen("\"roll-360\"", "\"loop\"", 1)).unwrap();
+    refused(
+        &["mission", "--mission", path(&bad), "--out", out],
+        &["bad.toml", "line", "'loop' is not in", "roll-360"],
+    );
+    assert!(!d.join("summary.json").exists());
+}
