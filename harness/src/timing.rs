@@ -107,7 +107,43 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         duration / via_fmi,
         100.0 * (via_fmi / in_process - 1.0)
     );
-    let _ = std::fs::remove_dir_all(fmu.parent().unwrap_or(Path::new("/nonexistent")));
+    // every elevon FMU through FMI, the same 20 s: one instance stepped by its importer
+    let dir = fmu
+        .parent()
+        .unwrap_or(Path::new("/nonexistent"))
+        .to_path_buf();
+    let mut each = Vec::new();
+    for id in crate::package::identifiers() {
+        let path = crate::package::package(id, resources, &dir, None)?;
+        let import: Fmi2Import = fmi::import::from_path(&path).map_err(|e| e.to_string())?;
+        let wall = best(a.repeat, || {
+            let mut inst = import
+                .instantiate_cs("timing", false, false)
+                .map_err(|e| e.to_string())?;
+            Common::setup_experiment(&mut inst, None, 0.0, None)
+                .map_err(|e| format!("{id}: {e:?}"))?;
+            Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{id}: {e:?}"))?;
+            Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{id}: {e:?}"))?;
+            let mut out = [0.0];
+            for k in 0..n {
+                let t = k as f64 * h;
+                inst.set_real(&[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT], &inputs(t))
+                    .map_err(|e| format!("{id}: {e:?}"))?;
+                inst.do_step(t, h, true)
+                    .map_err(|e| format!("{id}: {e:?}"))?;
+                inst.get_real(&[vr::DEFLECTION], &mut out)
+                    .map_err(|e| format!("{id}: {e:?}"))?;
+                std::hint::black_box(out[0]);
+            }
+            Ok(())
+        })?;
+        each.push(format!("{id} {:.0}×", duration / wall));
+    }
+    println!(
+        "every elevon FMU through FMI, {duration} s at 1 ms steps, instantiation included: {}",
+        each.join(", ")
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 
     // 3. the aircraft with ideal actuators through the roll-turn
     let rt = RollTurn::load(&resources.join("scenarios/roll-turn.toml"))?;

@@ -597,22 +597,23 @@ impl<M: ActuatorModel> FmuModel for SurfaceFmu<M> {
                 return self.parameters.get(r);
             }
         }
-        let k = self.parameters.kinematics();
         if self.actuator().is_none() {
             return f64::NAN;
         }
         let a = self.actuator.as_ref().expect("built above");
-        let e = a.energies();
+        // each figure computed only when it is read: an importer reads the deflection every step
+        let k = || self.parameters.kinematics();
+        let e = || a.energies();
         match r {
-            vr::DEFLECTION => k.deflection(a.rod_position_m()),
-            vr::DEFLECTION_RATE => a.rod_velocity_m_s() / k.lever_arm_m,
+            vr::DEFLECTION => k().deflection(a.rod_position_m()),
+            vr::DEFLECTION_RATE => a.rod_velocity_m_s() / k().lever_arm_m,
             vr::ROD_POSITION => a.rod_position_m(),
             vr::ROD_VELOCITY => a.rod_velocity_m_s(),
             vr::ELECTRICAL_POWER => a.electrical_power_w(),
-            vr::ENERGY_ELECTRICAL => e.electrical_j,
-            vr::ENERGY_HYDRAULIC_INPUT => e.hydraulic_input_j,
-            vr::ENERGY_MECHANICAL_OUTPUT => e.mechanical_output_j,
-            vr::ENERGY_BALANCE_RESIDUAL => e.balance_residual_j,
+            vr::ENERGY_ELECTRICAL => e().electrical_j,
+            vr::ENERGY_HYDRAULIC_INPUT => e().hydraulic_input_j,
+            vr::ENERGY_MECHANICAL_OUTPUT => e().mechanical_output_j,
+            vr::ENERGY_BALANCE_RESIDUAL => e().balance_residual_j,
             vr::STAGE_RESIDUAL_ELECTRICAL_TO_SHAFT => {
                 a.stage_residuals().electrical_to_shaft.unwrap_or(0.0)
             }
