@@ -32,6 +32,28 @@ fn best<T>(n: usize, mut f: impl FnMut() -> Result<T, String>) -> Result<f64, St
     Ok(best)
 }
 
+/// One instance of `import` made and stepped `n` times by `h` on [`inputs`], the deflection
+/// read after each step, as an importer does.
+fn step_through_fmi(import: &Fmi2Import, n: usize, h: f64) -> Result<(), String> {
+    let mut inst = import
+        .instantiate_cs("timing", false, false)
+        .map_err(|e| e.to_string())?;
+    Common::setup_experiment(&mut inst, None, 0.0, None).map_err(|e| format!("{e:?}"))?;
+    Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{e:?}"))?;
+    Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{e:?}"))?;
+    let mut out = [0.0];
+    for k in 0..n {
+        let t = k as f64 * h;
+        inst.set_real(&[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT], &inputs(t))
+            .map_err(|e| format!("{e:?}"))?;
+        inst.do_step(t, h, true).map_err(|e| format!("{e:?}"))?;
+        inst.get_real(&[vr::DEFLECTION], &mut out)
+            .map_err(|e| format!("{e:?}"))?;
+        std::hint::black_box(out[0]);
+    }
+    Ok(())
+}
+
 /// The command profile of the FMU timing: steps and a hinge moment.
 fn inputs(t: f64) -> [f64; 2] {
     let cmd = ((t * 0.5).floor() as i64 % 2) as f64 * (-4.6f64).to_radians();
@@ -82,25 +104,7 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         }
         Ok(())
     })?;
-    let via_fmi = best(a.repeat, || {
-        let mut inst = import
-            .instantiate_cs("timing", false, false)
-            .map_err(|e| e.to_string())?;
-        Common::setup_experiment(&mut inst, None, 0.0, None).map_err(|e| format!("{e:?}"))?;
-        Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{e:?}"))?;
-        Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{e:?}"))?;
-        let mut out = [0.0];
-        for k in 0..n {
-            let t = k as f64 * h;
-            inst.set_real(&[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT], &inputs(t))
-                .map_err(|e| format!("{e:?}"))?;
-            inst.do_step(t, h, true).map_err(|e| format!("{e:?}"))?;
-            inst.get_real(&[vr::DEFLECTION], &mut out)
-                .map_err(|e| format!("{e:?}"))?;
-            std::hint::black_box(out[0]);
-        }
-        Ok(())
-    })?;
+    let via_fmi = best(a.repeat, || step_through_fmi(&import, n, h))?;
     println!(
         "elevon VSDEHA, {duration} s at 1 ms steps: in process {in_process:.3} s ({:.0}× real time), through FMI {via_fmi:.3} s ({:.0}×): FMI costs {:+.1} %",
         duration / in_process,
@@ -117,25 +121,7 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         let path = crate::package::package(id, resources, &dir, None)?;
         let import: Fmi2Import = fmi::import::from_path(&path).map_err(|e| e.to_string())?;
         let wall = best(a.repeat, || {
-            let mut inst = import
-                .instantiate_cs("timing", false, false)
-                .map_err(|e| e.to_string())?;
-            Common::setup_experiment(&mut inst, None, 0.0, None)
-                .map_err(|e| format!("{id}: {e:?}"))?;
-            Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{id}: {e:?}"))?;
-            Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{id}: {e:?}"))?;
-            let mut out = [0.0];
-            for k in 0..n {
-                let t = k as f64 * h;
-                inst.set_real(&[vr::DEFLECTION_COMMAND, vr::HINGE_MOMENT], &inputs(t))
-                    .map_err(|e| format!("{id}: {e:?}"))?;
-                inst.do_step(t, h, true)
-                    .map_err(|e| format!("{id}: {e:?}"))?;
-                inst.get_real(&[vr::DEFLECTION], &mut out)
-                    .map_err(|e| format!("{id}: {e:?}"))?;
-                std::hint::black_box(out[0]);
-            }
-            Ok(())
+            step_through_fmi(&import, n, h).map_err(|e| format!("{id}: {e}"))
         })?;
         each.push(format!("{id} {:.0}×", duration / wall));
     }
