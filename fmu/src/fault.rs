@@ -392,6 +392,21 @@ pub fn torque_share(
     }
 }
 
+/// Puts `fault` in force on a motor-driven actuator of `channels` motor channels: its drive
+/// keeps the share of its torque limit the fault leaves ([`torque_share`]). A drive that cannot
+/// model it refuses it, and nothing changes.
+pub fn set_on_drive(
+    faults: &mut FaultState,
+    drive: &mut crate::motor::Drive,
+    fault: Option<ActiveFault>,
+    (torque_loss, inverter_trip): (usize, usize),
+    channels: u32,
+) -> Result<(), String> {
+    drive.set_torque_available(torque_share(fault, torque_loss, inverter_trip, channels))?;
+    faults.fault = fault;
+    Ok(())
+}
+
 /// What a monitored actuator keeps of its faults, in its state: the fault in force, the
 /// monitor, the mode it passivated into, when a fault was first detected, a frozen sensor's
 /// reading.

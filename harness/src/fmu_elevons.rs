@@ -144,13 +144,8 @@ impl FmuElevons {
         let import: Fmi2Import =
             fmi::import::from_path(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
         let md = import.model_description();
-        let find = |name: &str| {
-            md.model_variables
-                .variables
-                .iter()
-                .find(|v| v.name == name)
-                .map(|v| v.value_reference)
-        };
+        let variable = |name: &str| md.model_variables.variables.iter().find(|v| v.name == name);
+        let find = |name: &str| variable(name).map(|v| v.value_reference);
         // every variable the harness reads; a missing one is named, all at once
         let required = [
             "deflection_command",
@@ -175,11 +170,7 @@ impl FmuElevons {
         // a parameter is set as the type the FMU declares it (an Integer's value whole)
         let mut parameter_refs = Vec::new();
         for (name, value) in parameters {
-            let v = md
-                .model_variables
-                .variables
-                .iter()
-                .find(|v| v.name == *name)
+            let v = variable(name)
                 .ok_or_else(|| format!("{}: the FMU has no parameter '{name}'", fmu.display()))?;
             let integer = matches!(v.elem, ScalarVariableElement::Integer(_));
             if integer && (value.fract() != 0.0 || value.abs() > f64::from(i32::MAX)) {

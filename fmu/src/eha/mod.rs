@@ -606,12 +606,9 @@ impl crate::architecture::SurfaceArchitecture for Eha {
             crate::fault::check(FAULTS, f)?;
         }
         let channels = self.config.fault_reaction.map_or(1, |r| r.motor_channels);
-        let share = crate::fault::torque_share(fault, MOTOR_TORQUE_LOSS, INVERTER_TRIP, channels);
-        let mut drive = self.state.drive.clone();
-        drive.set_torque_available(share)?;
-        self.state.drive = drive;
-        self.state.faults.fault = fault;
-        Ok(())
+        let s = &mut self.state;
+        let kinds = (MOTOR_TORQUE_LOSS, INVERTER_TRIP);
+        crate::fault::set_on_drive(&mut s.faults, &mut s.drive, fault, kinds, channels)
     }
 
     fn fault_status(&self) -> FaultStatus {
