@@ -173,7 +173,7 @@ pub fn run_one(
     let started = std::time::Instant::now();
     let mut flight = Flight::new(data.clone(), scenario.clone())?;
     let dt = scenario.step_s;
-    let mut elevons = FmuElevons::at_trim(&spec.path, &spec.parameters, &flight, dt, 1.0)?;
+    let mut elevons = FmuElevons::at_trim(&spec.path, &spec.parameters, &flight, dt, 1.0, 1)?;
     let mut rows: Vec<Sample> = Vec::new();
     flight.run(&mut elevons, |s| {
         rows.push(*s);

@@ -287,7 +287,7 @@ fn fly(
     let started = std::time::Instant::now();
     let mut flight = Flight::new(data.clone(), scenario.clone())?;
     let dt = scenario.step_s;
-    let mut elevons = FmuElevons::at_trim(&p.spec.path, &p.parameters, &flight, dt, PREROLL_S)?;
+    let mut elevons = FmuElevons::at_trim(&p.spec.path, &p.parameters, &flight, dt, PREROLL_S, 1)?;
     let mut rows: Vec<Sample> = Vec::new();
     let result = {
         let mut failing = Failing {

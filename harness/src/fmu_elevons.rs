@@ -2,13 +2,21 @@
 //! (README: inputs `deflection_command` (rad) and `hinge_moment` (N·m), outputs `deflection`
 //! (rad), `electrical_power`, `energy_electrical`, `energy_hydraulic_input` …), loaded with the
 //! `fmi` crate, one instance per elevon. Variables are found by name.
+//!
+//! The instances can be stepped on several threads: FMI 2.0 lets each instance be called from
+//! one thread at a time, so each worker thread makes its own instances and keeps them to its
+//! end (the `fmi` crate's instances are not `Send`); the flight's thread steps the first group
+//! itself. An instance computes the same whichever thread steps it, so the results do not
+//! depend on the number of threads.
 
 use aircraft::flight::{ActuatorEnergy, ElevonActuators};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::schema::fmi2::ScalarVariableElement;
 use fmi::traits::FmiImport;
+use std::any::Any;
 use std::path::Path;
+use std::sync::{mpsc, Arc};
 
 /// Value references of the interface, looked up by name in the model description.
 #[derive(Debug, Clone, Copy)]
@@ -68,25 +76,333 @@ pub struct InstanceStart<'a> {
     pub hinge_moment_nm: f64,
 }
 
-pub struct FmuElevons {
-    // instances borrow the import's unpacked files: keep it alive after them
-    instances: Vec<InstanceCS>,
-    _import: Fmi2Import,
+/// What every instance of one FMU is set up with: the variables it is read and set through.
+#[derive(Debug, Clone)]
+struct Setup {
+    fmu: String,
     refs: Refs,
+    /// parameters to set: value reference, value, whether the FMU declares it an Integer
+    parameters: Vec<(u32, f64, bool)>,
+    /// `surface_inertia`, where the FMU has it (a third-party one may not: it then moves what
+    /// it models)
+    inertia: Option<u32>,
+}
+
+/// One instance, the elevon it drives, and its cumulative energies at the end of the pre-roll:
+/// electrical, hydraulic, then the boundary's (engine shaft, -, returned, heat fluid, heat
+/// electronics, bus, pump).
+struct Lane {
+    inst: InstanceCS,
+    k: usize,
+    refs: Refs,
+    baseline: [f64; 9],
+}
+
+impl Lane {
+    /// Instantiates, gives it its surface's inertia and the parameters, and initialises it.
+    fn open(import: &Fmi2Import, setup: &Setup, k: usize, start: &Start) -> Result<Lane, String> {
+        let name = start.name.as_str();
+        let mut inst = import
+            .instantiate_cs(name, false, true)
+            .map_err(|e| format!("{}: instantiating {name}: {e}", setup.fmu))?;
+        Common::setup_experiment(&mut inst, None, 0.0, None)
+            .map_err(|e| format!("{name}: setup: {e:?}"))?;
+        if let Some(r) = setup.inertia {
+            let inertia = start.surface_inertia_kg_m2;
+            inst.set_real(&[r], &[inertia])
+                .map_err(|e| format!("{name}: surface_inertia = {inertia}: {e:?}"))?;
+        }
+        for &(r, v, integer) in &setup.parameters {
+            let set = if integer {
+                inst.set_integer(&[r], &[v as i32])
+            } else {
+                inst.set_real(&[r], &[v])
+            };
+            set.map_err(|e| format!("{name}: setting parameter {r} = {v}: {e:?}"))?;
+        }
+        Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
+        Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
+        Ok(Lane {
+            inst,
+            k,
+            refs: setup.refs,
+            baseline: [0.0; 9],
+        })
+    }
+
+    /// Sets the command and hinge moment, steps by `dt` from `time_s`, reads the deflection.
+    fn step(&mut self, time_s: f64, dt: f64, command: f64, hinge: f64) -> Result<f64, String> {
+        let (r, k) = (self.refs, self.k);
+        self.inst
+            .set_real(&[r.command, r.hinge], &[command, hinge])
+            .map_err(|e| {
+                format!(
+                    "elevon {k}: set_real: {e:?}: an input beyond its range (command {command:.4} rad, hinge moment {hinge:.0} N·m)"
+                )
+            })?;
+        self.inst
+            .do_step(time_s, dt, true)
+            .map_err(|e| format!("elevon {k}: do_step at {time_s} s: {e:?}"))?;
+        let mut d = [0.0];
+        self.inst
+            .get_real(&[r.deflection], &mut d)
+            .map_err(|e| format!("elevon {k}: get_real: {e:?}"))?;
+        Ok(d[0])
+    }
+
+    /// Power, the two cumulative energies and the boundary's outputs (zero without them), in
+    /// one call.
+    fn read_energies(&mut self) -> Result<[f64; 10], String> {
+        let r = self.refs;
+        let mut v = [0.0; 10];
+        // one call, no allocation per sample: the interface's three, then the boundary's seven
+        let b = r.boundary.unwrap_or_default();
+        let refs = [
+            r.power,
+            r.energy_electrical,
+            r.energy_hydraulic,
+            b[0],
+            b[1],
+            b[2],
+            b[3],
+            b[4],
+            b[5],
+            b[6],
+        ];
+        let n = if r.boundary.is_some() { refs.len() } else { 3 };
+        self.inst
+            .get_real(&refs[..n], &mut v[..n])
+            .map_err(|e| format!("elevon {}: get_real: {e:?}", self.k))?;
+        Ok(v)
+    }
+
+    /// Counts its energies from now.
+    fn start_counting(&mut self) -> Result<(), String> {
+        let v = self.read_energies()?;
+        self.baseline = [v[1], v[2], v[3], 0.0, v[5], v[6], v[7], v[8], v[9]];
+        Ok(())
+    }
+
+    /// Power and energies since counting started.
+    fn energy(&mut self) -> Result<ActuatorEnergy, String> {
+        let has_boundary = self.refs.boundary.is_some();
+        let v = self.read_energies()?;
+        let b = self.baseline;
+        let since = |i: usize| has_boundary.then(|| v[i + 1] - b[i]);
+        Ok(ActuatorEnergy {
+            power_w: Some(v[0]),
+            electrical_j: Some(v[1] - b[0]),
+            hydraulic_j: Some(v[2] - b[1]),
+            engine_shaft_j: since(2),
+            engine_shaft_power_w: has_boundary.then_some(v[4]),
+            returned_j: since(4),
+            heat_fluid_j: since(5),
+            heat_electronics_j: since(6),
+            bus_drawn_j: since(7),
+            pump_delivered_j: since(8),
+        })
+    }
+
+    fn set_fault(&mut self, fault: i32, severity: f64) -> Result<(), String> {
+        let k = self.k;
+        let r = self
+            .refs
+            .fault
+            .ok_or("the FMU has no fault interface (fault, fault_severity, actuator_mode)")?;
+        self.inst
+            .set_real(&[r[1]], &[severity])
+            .map_err(|e| format!("elevon {k}: fault_severity {severity}: {e:?}"))?;
+        self.inst
+            .set_integer(&[r[0]], &[fault])
+            .map_err(|e| format!("elevon {k}: fault {fault}: {e:?}"))?;
+        Ok(())
+    }
+
+    fn fault_report(&mut self) -> Result<FaultReport, String> {
+        let k = self.k;
+        let r = self.refs.fault.ok_or("the FMU has no fault interface")?;
+        let mut mode = [0];
+        self.inst
+            .get_integer(&[r[2]], &mut mode)
+            .map_err(|e| format!("elevon {k}: get_integer: {e:?}"))?;
+        let mut v = [0.0; 2];
+        self.inst
+            .get_real(&[r[3], r[4]], &mut v)
+            .map_err(|e| format!("elevon {k}: get_real: {e:?}"))?;
+        Ok(FaultReport {
+            mode: mode[0],
+            detected_at_s: (v[0] >= 0.0).then_some(v[0]),
+            monitor_largest_lag_m: v[1],
+        })
+    }
+
+    /// The generator's efficiency and the central pump's parameters (standby, rated
+    /// efficiency, rated flow, actuators sharing, outlet pressure); None for an FMU without
+    /// them. `refs` names each parameter's value reference.
+    fn boundary_parameters(
+        &mut self,
+        refs: &[(&str, Option<u32>)],
+    ) -> Option<crate::standby::BoundaryParameters> {
+        let find = |name: &str| refs.iter().find(|(n, _)| *n == name).and_then(|(_, r)| *r);
+        let inst = &mut self.inst;
+        let mut one = |name: &str| {
+            let r = find(name)?;
+            let mut v = [0.0];
+            inst.get_real(&[r], &mut v).ok()?;
+            Some(v[0])
+        };
+        let generator_efficiency = one("generator_efficiency")?;
+        let pump = match (
+            one("pump_standby_power"),
+            one("pump_rated_efficiency"),
+            one("pump_rated_flow"),
+            one("pump_outlet_pressure"),
+        ) {
+            (Some(standby_w), Some(rated_efficiency), Some(rated_flow_m3_s), Some(pressure_pa)) => {
+                let r = find("pump_actuators_sharing_standby")?;
+                let mut k = [0];
+                inst.get_integer(&[r], &mut k).ok()?;
+                Some(crate::standby::PumpParameters {
+                    standby_w,
+                    rated_efficiency,
+                    rated_flow_m3_s,
+                    sharing: k[0].max(1) as u32,
+                    pressure_pa,
+                })
+            }
+            _ => None,
+        };
+        Some(crate::standby::BoundaryParameters {
+            generator_efficiency,
+            pump,
+        })
+    }
+}
+
+/// An instance's start, owned (a worker thread takes it along).
+#[derive(Debug, Clone)]
+struct Start {
+    name: String,
+    surface_inertia_kg_m2: f64,
+}
+
+type Reply = Box<dyn Any + Send>;
+
+/// How long a thread waits for a message by spinning before it sleeps: a flight's step comes
+/// round in tens of microseconds, sooner than a sleeping thread is woken (its futex wake-up
+/// cost more than the parallel step saved), so the threads spin from step to step and sleep
+/// only between segments and flights.
+const SPIN: std::time::Duration = std::time::Duration::from_micros(500);
+
+/// The next message, spinning for up to [`SPIN`] before sleeping; None once the sender is gone.
+fn receive<T>(rx: &mpsc::Receiver<T>) -> Option<T> {
+    let start = std::time::Instant::now();
+    loop {
+        for _ in 0..64 {
+            match rx.try_recv() {
+                Ok(m) => return Some(m),
+                Err(mpsc::TryRecvError::Disconnected) => return None,
+                Err(mpsc::TryRecvError::Empty) => std::hint::spin_loop(),
+            }
+        }
+        if start.elapsed() > SPIN {
+            return rx.recv().ok();
+        }
+    }
+}
+type Job = Box<dyn FnOnce(&mut [Lane]) -> Reply + Send>;
+
+/// A thread that makes a group of instances, keeps them, and runs the jobs sent to it on them
+/// in order, each job's reply sent back before the next job is taken.
+struct Worker {
+    jobs: Option<mpsc::Sender<Job>>,
+    replies: mpsc::Receiver<Reply>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Worker {
+    fn spawn(import: Arc<Fmi2Import>, setup: Setup, starts: Vec<(usize, Start)>) -> Worker {
+        let (jobs, job_rx) = mpsc::channel::<Job>();
+        let (reply_tx, replies) = mpsc::channel::<Reply>();
+        let thread = std::thread::spawn(move || {
+            let import = import;
+            let opened: Result<Vec<Lane>, String> = starts
+                .iter()
+                .map(|(k, s)| Lane::open(&import, &setup, *k, s))
+                .collect();
+            let mut lanes = match opened {
+                Ok(lanes) => {
+                    let _ = reply_tx.send(Box::new(Ok::<(), String>(())));
+                    lanes
+                }
+                Err(e) => {
+                    let _ = reply_tx.send(Box::new(Err::<(), String>(e)));
+                    return;
+                }
+            };
+            while let Some(job) = receive(&job_rx) {
+                if reply_tx.send(job(&mut lanes)).is_err() {
+                    break;
+                }
+            }
+            // the instances go before the import they were made from
+            drop(lanes);
+        });
+        Worker {
+            jobs: Some(jobs),
+            replies,
+            thread: Some(thread),
+        }
+    }
+
+    fn submit(&self, job: Job) -> Result<(), String> {
+        self.jobs
+            .as_ref()
+            .and_then(|j| j.send(job).ok())
+            .ok_or_else(|| "an elevon worker thread has ended".to_string())
+    }
+
+    fn collect<T: 'static>(&self) -> Result<T, String> {
+        let reply = receive(&self.replies)
+            .ok_or_else(|| "an elevon worker thread has ended".to_string())?;
+        reply
+            .downcast::<T>()
+            .map(|b| *b)
+            .map_err(|_| "an elevon worker replied out of turn".to_string())
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        // closing the job channel ends the thread's loop
+        drop(self.jobs.take());
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+pub struct FmuElevons {
+    /// the instances this thread steps (instance k is in group k mod threads; group 0 here)
+    local: Vec<Lane>,
+    workers: Vec<Worker>,
+    // the instances borrow the import's unpacked files: it is dropped after them
+    _import: Arc<Fmi2Import>,
+    /// which worker holds instance k (None: this thread)
+    owner: Vec<Option<usize>>,
     time_s: f64,
-    /// cumulative energies at the end of the pre-roll: electrical, hydraulic, then the
-    /// boundary's (engine shaft, -, returned, heat fluid, heat electronics, bus, pump)
-    baseline: Vec<[f64; 9]>,
     /// the engine-shaft parameters, where the FMU has them
     pub boundary_parameters: Option<crate::standby::BoundaryParameters>,
 }
 
 impl FmuElevons {
     /// Loads the FMU, makes four instances, gives each its surface's inertia about the hinge
-    /// line (kg·m², where the FMU has `surface_inertia`), then sets `parameters` (Real
-    /// parameters by name) on each, and holds each at its initial command for `preroll_s` (the
-    /// aircraft is frozen meanwhile), so the flight starts from rest. Energies are counted
-    /// from the end of the pre-roll.
+    /// line (kg·m², where the FMU has `surface_inertia`), then sets `parameters` (by name, as
+    /// the type the FMU declares) on each, and holds each at its initial command for
+    /// `preroll_s` (the aircraft is frozen meanwhile), so the flight starts from rest.
+    /// Energies are counted from the end of the pre-roll. The instances are stepped on
+    /// `threads` threads (1: all on the caller's).
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         fmu: &Path,
         parameters: &[(String, f64)],
@@ -95,6 +411,7 @@ impl FmuElevons {
         initial_hinge: [f64; 4],
         dt: f64,
         preroll_s: f64,
+        threads: usize,
     ) -> Result<Self, String> {
         let starts: Vec<InstanceStart> = ["LOE", "LIE", "RIE", "ROE"]
             .iter()
@@ -106,7 +423,7 @@ impl FmuElevons {
                 hinge_moment_nm: initial_hinge[k],
             })
             .collect();
-        Self::named(fmu, parameters, &starts, dt, preroll_s)
+        Self::named(fmu, parameters, &starts, dt, preroll_s, threads)
     }
 
     /// As [`FmuElevons::new`], the four elevons held at `flight`'s trim: its commands and the
@@ -117,6 +434,7 @@ impl FmuElevons {
         flight: &aircraft::flight::Flight,
         dt: f64,
         preroll_s: f64,
+        threads: usize,
     ) -> Result<Self, String> {
         use aircraft::Surface;
         let trim = &flight.trim.surfaces;
@@ -130,6 +448,7 @@ impl FmuElevons {
             Surface::ELEVONS.map(|s| h.get(s)),
             dt,
             preroll_s,
+            threads,
         )
     }
 
@@ -140,6 +459,7 @@ impl FmuElevons {
         starts: &[InstanceStart],
         dt: f64,
         preroll_s: f64,
+        threads: usize,
     ) -> Result<Self, String> {
         let import: Fmi2Import =
             fmi::import::from_path(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
@@ -181,8 +501,6 @@ impl FmuElevons {
             }
             parameter_refs.push((v.value_reference, *value, integer));
         }
-        // a third-party FMU may not take the surface's inertia: it then moves what it models
-        let inertia_ref = find("surface_inertia");
         let need = |name: &str| find(name).unwrap_or_default();
         let refs = Refs {
             command: need("deflection_command"),
@@ -202,50 +520,65 @@ impl FmuElevons {
                 .collect::<Option<Vec<u32>>>()
                 .map(|v| [v[0], v[1], v[2], v[3], v[4]]),
         };
-        let parameter_names = [
+        let boundary_refs: Vec<(&'static str, Option<u32>)> = [
             "generator_efficiency",
             "pump_standby_power",
             "pump_rated_efficiency",
             "pump_rated_flow",
             "pump_outlet_pressure",
             "pump_actuators_sharing_standby",
-        ];
-        let boundary_refs: Vec<(&str, Option<u32>)> =
-            parameter_names.iter().map(|n| (*n, find(n))).collect();
-        let mut instances = Vec::new();
-        for &InstanceStart {
-            name,
-            surface_inertia_kg_m2: inertia,
-            ..
-        } in starts
-        {
-            let mut inst = import
-                .instantiate_cs(name, false, true)
-                .map_err(|e| format!("{}: instantiating {name}: {e}", fmu.display()))?;
-            Common::setup_experiment(&mut inst, None, 0.0, None)
-                .map_err(|e| format!("{name}: setup: {e:?}"))?;
-            if let Some(r) = inertia_ref {
-                inst.set_real(&[r], &[inertia])
-                    .map_err(|e| format!("{name}: surface_inertia = {inertia}: {e:?}"))?;
-            }
-            for &(r, v, integer) in &parameter_refs {
-                let set = if integer {
-                    inst.set_integer(&[r], &[v as i32])
-                } else {
-                    inst.set_real(&[r], &[v])
-                };
-                set.map_err(|e| format!("{name}: setting parameter {r} = {v}: {e:?}"))?;
-            }
-            Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
-            Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
-            instances.push(inst);
-        }
-        let mut s = FmuElevons {
-            instances,
-            _import: import,
+        ]
+        .iter()
+        .map(|n| (*n, find(n)))
+        .collect();
+        let setup = Setup {
+            fmu: fmu.display().to_string(),
             refs,
+            parameters: parameter_refs,
+            inertia: find("surface_inertia"),
+        };
+        let import = Arc::new(import);
+        let groups = threads.clamp(1, starts.len().max(1));
+        let owned: Vec<(usize, Start)> = starts
+            .iter()
+            .enumerate()
+            .map(|(k, s)| {
+                let start = Start {
+                    name: s.name.to_string(),
+                    surface_inertia_kg_m2: s.surface_inertia_kg_m2,
+                };
+                (k, start)
+            })
+            .collect();
+        let group = |g: usize| -> Vec<(usize, Start)> {
+            owned
+                .iter()
+                .filter(|(k, _)| k % groups == g)
+                .cloned()
+                .collect()
+        };
+        // the workers make their instances while this thread makes its own
+        let workers: Vec<Worker> = (1..groups)
+            .map(|g| Worker::spawn(Arc::clone(&import), setup.clone(), group(g)))
+            .collect();
+        let local: Result<Vec<Lane>, String> = group(0)
+            .iter()
+            .map(|(k, s)| Lane::open(&import, &setup, *k, s))
+            .collect();
+        let opened: Vec<Result<(), String>> = workers
+            .iter()
+            .map(|w| w.collect::<Result<(), String>>().and_then(|r| r))
+            .collect();
+        let local = local?;
+        opened.into_iter().collect::<Result<(), String>>()?;
+        let mut s = FmuElevons {
+            local,
+            workers,
+            _import: import,
+            owner: (0..starts.len())
+                .map(|k| (k % groups).checked_sub(1))
+                .collect(),
             time_s: 0.0,
-            baseline: vec![[0.0; 9]; starts.len()],
             boundary_parameters: None,
         };
         let n = (preroll_s / dt).round() as usize;
@@ -255,59 +588,87 @@ impl FmuElevons {
         for _ in 0..n {
             s.step_all(dt, &initial_commands, &initial_hinge, &mut out)?;
         }
-        for k in 0..starts.len() {
-            let v = s.read_energies(k)?;
-            s.baseline[k] = [v[1], v[2], v[3], 0.0, v[5], v[6], v[7], v[8], v[9]];
-        }
-        let find = |name: &str| {
-            boundary_refs
-                .iter()
-                .find(|(n, _)| *n == name)
-                .and_then(|(_, r)| *r)
-        };
-        s.boundary_parameters = s.read_boundary_parameters(&find);
+        s.each(Lane::start_counting, |_, ()| {})?;
+        s.boundary_parameters = s.on(0, move |l| Ok(l.boundary_parameters(&boundary_refs)))?;
         Ok(s)
     }
 
-    /// The generator's efficiency and the central pump's parameters (standby, rated
-    /// efficiency, rated flow, actuators sharing, outlet pressure), read from the first
-    /// instance; None for an FMU without them.
-    fn read_boundary_parameters(
-        &mut self,
-        find: &dyn Fn(&str) -> Option<u32>,
-    ) -> Option<crate::standby::BoundaryParameters> {
-        let inst = &mut self.instances[0];
-        let mut one = |name: &str| {
-            let r = find(name)?;
-            let mut v = [0.0];
-            inst.get_real(&[r], &mut v).ok()?;
-            Some(v[0])
-        };
-        let generator_efficiency = one("generator_efficiency")?;
-        let pump = match (
-            one("pump_standby_power"),
-            one("pump_rated_efficiency"),
-            one("pump_rated_flow"),
-            one("pump_outlet_pressure"),
-        ) {
-            (Some(standby_w), Some(rated_efficiency), Some(rated_flow_m3_s), Some(pressure_pa)) => {
-                let r = find("pump_actuators_sharing_standby")?;
-                let mut k = [0];
-                inst.get_integer(&[r], &mut k).ok()?;
-                Some(crate::standby::PumpParameters {
-                    standby_w,
-                    rated_efficiency,
-                    rated_flow_m3_s,
-                    sharing: k[0].max(1) as u32,
-                    pressure_pa,
-                })
+    /// Runs `f` on every instance, the workers' groups on their threads while this thread runs
+    /// its own, and hands each result to `put` with its instance's index. Every worker's reply
+    /// is taken before an error is returned, so the next call's replies stay in turn.
+    fn each<R, F>(&mut self, f: F, mut put: impl FnMut(usize, R)) -> Result<(), String>
+    where
+        R: Send + 'static,
+        F: Fn(&mut Lane) -> Result<R, String> + Clone + Send + 'static,
+    {
+        let mut first_error = None;
+        let mut sent = 0;
+        for w in &self.workers {
+            let f = f.clone();
+            let job: Job = Box::new(move |lanes: &mut [Lane]| {
+                let r: Result<Vec<(usize, R)>, String> =
+                    lanes.iter_mut().map(|l| Ok((l.k, f(l)?))).collect();
+                Box::new(r)
+            });
+            match w.submit(job) {
+                Ok(()) => sent += 1,
+                Err(e) => {
+                    first_error.get_or_insert(e);
+                    break;
+                }
             }
-            _ => None,
-        };
-        Some(crate::standby::BoundaryParameters {
-            generator_efficiency,
-            pump,
-        })
+        }
+        for l in &mut self.local {
+            match f(l) {
+                Ok(r) => put(l.k, r),
+                Err(e) => {
+                    first_error.get_or_insert(e);
+                    break;
+                }
+            }
+        }
+        for w in &self.workers[..sent] {
+            match w
+                .collect::<Result<Vec<(usize, R)>, String>>()
+                .and_then(|r| r)
+            {
+                Ok(v) => v.into_iter().for_each(|(k, r)| put(k, r)),
+                Err(e) => {
+                    first_error.get_or_insert(e);
+                }
+            }
+        }
+        first_error.map_or(Ok(()), Err)
+    }
+
+    /// Runs `f` on instance `k`, on whichever thread holds it.
+    fn on<R: Send + 'static>(
+        &mut self,
+        k: usize,
+        f: impl FnOnce(&mut Lane) -> Result<R, String> + Send + 'static,
+    ) -> Result<R, String> {
+        match self.owner.get(k) {
+            None => Err(format!("no elevon {k}")),
+            Some(None) => {
+                let lane = self
+                    .local
+                    .iter_mut()
+                    .find(|l| l.k == k)
+                    .ok_or_else(|| format!("no elevon {k}"))?;
+                f(lane)
+            }
+            Some(Some(w)) => {
+                let worker = &self.workers[*w];
+                worker.submit(Box::new(move |lanes: &mut [Lane]| {
+                    let r = match lanes.iter_mut().find(|l| l.k == k) {
+                        Some(lane) => f(lane),
+                        None => Err(format!("no elevon {k}")),
+                    };
+                    Box::new(r)
+                }))?;
+                worker.collect::<Result<R, String>>().and_then(|r| r)
+            }
+        }
     }
 
     /// Steps every instance by `dt` with its command and hinge moment; writes the deflections.
@@ -318,21 +679,22 @@ impl FmuElevons {
         hinge: &[f64],
         out: &mut [f64],
     ) -> Result<(), String> {
-        let r = self.refs;
-        for (k, inst) in self.instances.iter_mut().enumerate() {
-            inst.set_real(&[r.command, r.hinge], &[commands[k], hinge[k]])
-                .map_err(|e| {
-                    format!(
-                        "elevon {k}: set_real: {e:?}: an input beyond its range (command {:.4} rad, hinge moment {:.0} N·m)",
-                        commands[k], hinge[k]
-                    )
-                })?;
-            inst.do_step(self.time_s, dt, true)
-                .map_err(|e| format!("elevon {k}: do_step at {} s: {e:?}", self.time_s))?;
-            let mut d = [0.0];
-            inst.get_real(&[r.deflection], &mut d)
-                .map_err(|e| format!("elevon {k}: get_real: {e:?}"))?;
-            out[k] = d[0];
+        let time_s = self.time_s;
+        if self.workers.is_empty() {
+            // one thread: no copies of the inputs
+            for l in &mut self.local {
+                out[l.k] = l.step(time_s, dt, commands[l.k], hinge[l.k])?;
+            }
+        } else {
+            let inputs: Arc<[(f64, f64)]> =
+                commands.iter().zip(hinge).map(|(&c, &h)| (c, h)).collect();
+            self.each(
+                move |l| {
+                    let (c, h) = inputs[l.k];
+                    l.step(time_s, dt, c, h)
+                },
+                |k, d| out[k] = d,
+            )?;
         }
         self.time_s += dt;
         Ok(())
@@ -345,79 +707,17 @@ impl FmuElevons {
 
     /// Puts fault `fault` (the FMU's enumeration, 0 none) of `severity` in force on instance `k`.
     pub fn set_fault(&mut self, k: usize, fault: i32, severity: f64) -> Result<(), String> {
-        let r = self
-            .refs
-            .fault
-            .ok_or("the FMU has no fault interface (fault, fault_severity, actuator_mode)")?;
-        let inst = &mut self.instances[k];
-        inst.set_real(&[r[1]], &[severity])
-            .map_err(|e| format!("elevon {k}: fault_severity {severity}: {e:?}"))?;
-        inst.set_integer(&[r[0]], &[fault])
-            .map_err(|e| format!("elevon {k}: fault {fault}: {e:?}"))?;
-        Ok(())
+        self.on(k, move |l| l.set_fault(fault, severity))
     }
 
     /// What instance `k` reports of its faults.
     pub fn fault_report(&mut self, k: usize) -> Result<FaultReport, String> {
-        let r = self.refs.fault.ok_or("the FMU has no fault interface")?;
-        let inst = &mut self.instances[k];
-        let mut mode = [0];
-        inst.get_integer(&[r[2]], &mut mode)
-            .map_err(|e| format!("elevon {k}: get_integer: {e:?}"))?;
-        let mut v = [0.0; 2];
-        inst.get_real(&[r[3], r[4]], &mut v)
-            .map_err(|e| format!("elevon {k}: get_real: {e:?}"))?;
-        Ok(FaultReport {
-            mode: mode[0],
-            detected_at_s: (v[0] >= 0.0).then_some(v[0]),
-            monitor_largest_lag_m: v[1],
-        })
+        self.on(k, Lane::fault_report)
     }
 
     /// Power and energies of instance `k` since the pre-roll.
     pub fn energy(&mut self, k: usize) -> Result<ActuatorEnergy, String> {
-        let has_boundary = self.refs.boundary.is_some();
-        let v = self.read_energies(k)?;
-        let b = self.baseline[k];
-        let since = |i: usize| has_boundary.then(|| v[i + 1] - b[i]);
-        Ok(ActuatorEnergy {
-            power_w: Some(v[0]),
-            electrical_j: Some(v[1] - b[0]),
-            hydraulic_j: Some(v[2] - b[1]),
-            engine_shaft_j: since(2),
-            engine_shaft_power_w: has_boundary.then_some(v[4]),
-            returned_j: since(4),
-            heat_fluid_j: since(5),
-            heat_electronics_j: since(6),
-            bus_drawn_j: since(7),
-            pump_delivered_j: since(8),
-        })
-    }
-
-    /// Power, the two cumulative energies and the boundary's outputs (zero without them) of
-    /// elevon `k`, in one call.
-    fn read_energies(&mut self, k: usize) -> Result<[f64; 10], String> {
-        let r = self.refs;
-        let mut v = [0.0; 10];
-        // one call, no allocation per sample: the interface's three, then the boundary's seven
-        let b = r.boundary.unwrap_or_default();
-        let refs = [
-            r.power,
-            r.energy_electrical,
-            r.energy_hydraulic,
-            b[0],
-            b[1],
-            b[2],
-            b[3],
-            b[4],
-            b[5],
-            b[6],
-        ];
-        let n = if r.boundary.is_some() { refs.len() } else { 3 };
-        self.instances[k]
-            .get_real(&refs[..n], &mut v[..n])
-            .map_err(|e| format!("elevon {k}: get_real: {e:?}"))?;
-        Ok(v)
+        self.on(k, Lane::energy)
     }
 }
 
@@ -437,9 +737,7 @@ impl ElevonActuators for FmuElevons {
     /// Powers and energies since the pre-roll.
     fn energies(&mut self) -> Result<[ActuatorEnergy; 4], String> {
         let mut e = [ActuatorEnergy::default(); 4];
-        for (k, e) in e.iter_mut().enumerate() {
-            *e = self.energy(k)?;
-        }
+        self.each(Lane::energy, |k, v| e[k] = v)?;
         Ok(e)
     }
 }

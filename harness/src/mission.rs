@@ -34,6 +34,12 @@ pub struct MissionArgs {
     /// output directory
     #[arg(long, default_value = "out/mission")]
     pub out: PathBuf,
+    /// threads that step each flight's four elevon instances, the actuators then flown one
+    /// after another (1: the actuators flown in parallel, one flight per core); at most the
+    /// machine's cores, as the threads spin from step to step. Results are the same for any
+    /// number
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=4))]
+    pub elevon_threads: u32,
 }
 
 /// Held through the pre-roll at the first segment's trim, as the roll-turn's actuators are.
@@ -119,6 +125,7 @@ fn fly(
     mission: &Mission,
     data: &AircraftData,
     out: &Path,
+    elevon_threads: usize,
     bar: &ProgressBar,
 ) -> Result<Run, String> {
     let started = std::time::Instant::now();
@@ -131,7 +138,14 @@ fn fly(
     writeln!(csv, "{}", header()).map_err(io)?;
     let first = Flight::new(data.clone(), mission.scenarios[0].clone())?;
     let dt = mission.file.step_s;
-    let mut elevons = FmuElevons::at_trim(&spec.path, &spec.parameters, &first, dt, PREROLL_S)?;
+    let mut elevons = FmuElevons::at_trim(
+        &spec.path,
+        &spec.parameters,
+        &first,
+        dt,
+        PREROLL_S,
+        elevon_threads,
+    )?;
     let (mut times, mut series): (Vec<f64>, Vec<Cumulative>) = (vec![], vec![]);
     let mut segments = Vec::new();
     let (mut t0, mut error) = (0.0, None);
@@ -415,6 +429,13 @@ fn machine() -> String {
 }
 
 pub fn run(resources: &Path, a: MissionArgs) -> Result<Vec<Run>, String> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if a.elevon_threads as usize > cores {
+        return Err(format!(
+            "--elevon-threads {}: this machine runs {cores} threads at once, and threads beyond them spin against each other (a flight many times slower)",
+            a.elevon_threads
+        ));
+    }
     let mission = Mission::load(&a.mission, resources)?;
     let data = AircraftData::load(&resources.join(&mission.file.aircraft))?;
     let specs = crate::actuator_run::resolve_all(&a.actuators, resources, &a.out.join("fmu"))?;
@@ -433,10 +454,15 @@ pub fn run(resources: &Path, a: MissionArgs) -> Result<Vec<Run>, String> {
         .progress_chars("=> "),
     );
     let started = std::time::Instant::now();
-    let runs: Vec<Run> = specs
-        .par_iter()
-        .map(|s| fly(s, &mission, &data, &a.out, &bar).map_err(|e| format!("{}: {e}", s.name())))
-        .collect::<Result<_, _>>()?;
+    let threads = a.elevon_threads as usize;
+    let fly_one = |s: &ActuatorSpec| {
+        fly(s, &mission, &data, &a.out, threads, &bar).map_err(|e| format!("{}: {e}", s.name()))
+    };
+    let runs: Vec<Run> = if threads > 1 {
+        specs.iter().map(fly_one).collect::<Result<_, _>>()?
+    } else {
+        specs.par_iter().map(fly_one).collect::<Result<_, _>>()?
+    };
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
     let json = serde_json::json!({

@@ -129,7 +129,6 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         "every elevon FMU through FMI, {duration} s at 1 ms steps, instantiation included: {}",
         each.join(", ")
     );
-    let _ = std::fs::remove_dir_all(&dir);
 
     // 3. the aircraft with ideal actuators through the roll-turn
     let rt = RollTurn::load(&resources.join("scenarios/roll-turn.toml"))?;
@@ -148,7 +147,31 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         rt.duration_s / wall
     );
 
-    // 4. the whole default comparison, as `vsdeha roll-turn` runs it: packaging, every
+    // 4. one flight's four elevons, VSDEHA FMUs, stepped on this thread and on the machine's
+    //    cores (the aircraft stays on the flight's thread)
+    let cores = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(4);
+    let mut elevon_walls = Vec::new();
+    for threads in [1, cores] {
+        let wall = best(a.repeat, || {
+            let mut f = Flight::new(data.clone(), rt.clone())?;
+            let mut el =
+                crate::fmu_elevons::FmuElevons::at_trim(&fmu, &[], &f, rt.step_s, 1.0, threads)?;
+            f.run(&mut el, |s| {
+                std::hint::black_box(s.t);
+            })
+        })?;
+        elevon_walls.push(wall);
+    }
+    println!(
+        "roll-turn with VSDEHA FMUs on the four elevons, pre-roll included: {:.2} s on one thread, {:.2} s with the elevons on {cores} ({:.2}× faster)",
+        elevon_walls[0],
+        elevon_walls[1],
+        elevon_walls[0] / elevon_walls[1]
+    );
+
+    // 5. the whole default comparison, as `vsdeha roll-turn` runs it: packaging, every
     //    architecture on the four elevons in parallel, files, charts
     let out = std::env::temp_dir().join(format!("vsdeha-timing-rt-{}", std::process::id()));
     let mut quiet_runs = 0;
@@ -166,6 +189,7 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         Ok(())
     })?;
     let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&dir);
     println!(
         "roll-turn comparison, {quiet_runs} actuators × 4 elevons + aircraft, {:.0} s: {wall:.2} s wall (packaging, runs, files and charts)",
         rt.duration_s

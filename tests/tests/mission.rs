@@ -2,8 +2,8 @@
 //! hold, a roll and pitch doublets in moderate turbulence, an approach at Mach 0.3) flown with
 //! the SHA. Every segment is flown to its end; each surface's segment energies add up to its
 //! mission energy at each boundary (the segments share their ends); the timeseries has one row
-//! per output interval; summary.json has the keys a user reads; and a second flight gives the
-//! same timeseries byte for byte.
+//! per output interval; summary.json has the keys a user reads; and a second flight, its four
+//! elevons stepped on two threads, gives the same timeseries and segment energies bit for bit.
 
 use vsdeha_harness::mission::{run, MissionArgs};
 use vsdeha_tests::{packaged, resources};
@@ -11,7 +11,7 @@ use vsdeha_tests::{packaged, resources};
 #[test]
 fn a_mission_books_every_segment_and_repeats_itself() {
     let sha = packaged("sha");
-    let fly = |out: &std::path::Path| {
+    let fly = |out: &std::path::Path, elevon_threads: u32| {
         let _ = std::fs::remove_dir_all(out);
         run(
             &resources(),
@@ -19,13 +19,14 @@ fn a_mission_books_every_segment_and_repeats_itself() {
                 mission: resources().join("missions/short.toml"),
                 actuators: vec![sha.to_string_lossy().into_owned()],
                 out: out.to_path_buf(),
+                elevon_threads,
             },
         )
         .expect("the mission")
     };
     let base = std::env::temp_dir().join(format!("vsdeha-mission-{}", std::process::id()));
     let (a, b) = (base.join("a"), base.join("b"));
-    let runs = fly(&a);
+    let runs = fly(&a, 1);
     assert_eq!(runs.len(), 1);
     let r = &runs[0];
     assert!(r.completed, "{:?}", r.error);
@@ -59,7 +60,11 @@ fn a_mission_books_every_segment_and_repeats_itself() {
         assert!(seg["surfaces"]["LOE"][key].is_number(), "{key}");
     }
     assert_eq!(json["runs"][0]["completed"], true);
-    fly(&b);
-    let again = std::fs::read_to_string(b.join("sha/timeseries.csv")).unwrap();
-    assert!(series == again, "the second flight differs");
+    // the second flight steps its four elevons on two threads (one on a one-core machine)
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get().min(2));
+    let again = fly(&b, threads as u32);
+    let again_series = std::fs::read_to_string(b.join("sha/timeseries.csv")).unwrap();
+    assert!(series == again_series, "the second flight differs");
+    let energies = |r: &vsdeha_harness::mission::Run| serde_json::to_string(&r.segments).unwrap();
+    assert_eq!(energies(r), energies(&again[0]));
 }

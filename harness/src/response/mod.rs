@@ -54,7 +54,7 @@ fn run_bench(
         command_rad: c0,
         hinge_moment_nm: preroll_hinge,
     };
-    let mut fmu = FmuElevons::named(&spec.path, &spec.parameters, &[start], dt, 1.0)?;
+    let mut fmu = FmuElevons::named(&spec.path, &spec.parameters, &[start], dt, 1.0, 1)?;
     let n = (duration_s / dt).round() as usize;
     let mut r = Record {
         t: Vec::with_capacity(n),
