@@ -161,4 +161,23 @@ impl Mission {
     pub fn duration_s(&self) -> f64 {
         self.scenarios.iter().map(|s| s.duration_s).sum()
     }
+
+    /// The same mission in other gusts: every turbulent segment's seed moved by `offset` (0:
+    /// the mission as written), so a sweep can fly one mission in several draws of its
+    /// turbulence.
+    pub fn with_seed_offset(mut self, offset: u64) -> Self {
+        let moved = |t: &mut Option<TurbulenceConfig>| {
+            if let Some(t) = t {
+                t.seed = t.seed.wrapping_add(offset);
+            }
+        };
+        self.file
+            .segments
+            .iter_mut()
+            .for_each(|s| moved(&mut s.turbulence));
+        self.scenarios
+            .iter_mut()
+            .for_each(|s| moved(&mut s.turbulence));
+        self
+    }
 }

@@ -81,8 +81,8 @@ pub struct InstanceStart<'a> {
 struct Setup {
     fmu: String,
     refs: Refs,
-    /// parameters to set: value reference, value, whether the FMU declares it an Integer
-    parameters: Vec<(u32, f64, bool)>,
+    /// parameters to set: name, value reference, value, whether the FMU declares it an Integer
+    parameters: Vec<(String, u32, f64, bool)>,
     /// `surface_inertia`, where the FMU has it (a third-party one may not: it then moves what
     /// it models)
     inertia: Option<u32>,
@@ -112,13 +112,18 @@ impl Lane {
             inst.set_real(&[r], &[inertia])
                 .map_err(|e| format!("{name}: surface_inertia = {inertia}: {e:?}"))?;
         }
-        for &(r, v, integer) in &setup.parameters {
-            let set = if integer {
-                inst.set_integer(&[r], &[v as i32])
+        for (parameter, r, v, integer) in &setup.parameters {
+            let set = if *integer {
+                inst.set_integer(&[*r], &[*v as i32])
             } else {
-                inst.set_real(&[r], &[v])
+                inst.set_real(&[*r], &[*v])
             };
-            set.map_err(|e| format!("{name}: setting parameter {r} = {v}: {e:?}"))?;
+            set.map_err(|e| {
+                format!(
+                    "{}: {name}: parameter '{parameter}' = {v}: refused by the FMU ({e:?}; its modelDescription.xml gives the range)",
+                    setup.fmu
+                )
+            })?;
         }
         Common::enter_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
         Common::exit_initialization_mode(&mut inst).map_err(|e| format!("{name}: {e:?}"))?;
@@ -499,7 +504,7 @@ impl FmuElevons {
                     fmu.display()
                 ));
             }
-            parameter_refs.push((v.value_reference, *value, integer));
+            parameter_refs.push((name.clone(), v.value_reference, *value, integer));
         }
         let need = |name: &str| find(name).unwrap_or_default();
         let refs = Refs {

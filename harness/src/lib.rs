@@ -8,6 +8,7 @@ pub mod failures;
 pub mod fmu_elevons;
 pub mod fuzz;
 pub mod mission;
+pub mod mission_sweep;
 pub mod motor_report;
 pub mod package;
 pub mod plots;

@@ -1,8 +1,8 @@
 //! `vsdeha`: run bench scenarios, regenerate pump curves and maps, package the FMUs.
 
 use vsdeha_harness::{
-    aircraft_report, bench, default_resources, design, failures, fuzz, mission, motor_report,
-    package, pumps, response, roll_turn, sizing, timing,
+    aircraft_report, bench, default_resources, design, failures, fuzz, mission, mission_sweep,
+    motor_report, package, pumps, response, roll_turn, sizing, timing,
 };
 
 use clap::{Parser, Subcommand};
@@ -58,6 +58,12 @@ enum Command {
     /// A mission of segments (a sortie of about an hour by default) flown with each elevon
     /// actuator: energies per segment and surface, standby and motion, a chart against time
     Mission(mission::MissionArgs),
+    /// A grid of missions × actuator parameters × turbulence draws (a plan file), on this
+    /// machine's cores or a Dask cluster: one table (results.csv, results.json) and a chart
+    Sweep(mission_sweep::SweepArgs),
+    /// One case of an expanded sweep plan, its row printed as JSON (what a Dask worker runs)
+    #[command(hide = true)]
+    SweepCase(mission_sweep::CaseArgs),
 }
 
 #[derive(clap::Args)]
@@ -84,6 +90,8 @@ fn main() -> ExitCode {
         Command::RollTurn(a) => roll_turn::run(&resources, a).map(|_| ()),
         Command::Failures(a) => failures::run(&resources, a).map(|_| ()),
         Command::Mission(a) => mission::run(&resources, a).map(|_| ()),
+        Command::Sweep(a) => mission_sweep::run(&resources, a).map(|_| ()),
+        Command::SweepCase(a) => mission_sweep::run_one(a),
         Command::Timing(a) => timing::run(&resources, a),
         Command::Fuzz(a) => fuzz::run(&resources, a),
         Command::Sizing(a) => sizing::run(&resources, a.json),

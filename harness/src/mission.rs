@@ -120,7 +120,9 @@ fn header() -> String {
     h
 }
 
-fn fly(
+/// Flies `mission` with `spec` on the four elevons (stepped on `elevon_threads` threads),
+/// writing its timeseries into `out/<actuator>/`.
+pub fn fly(
     spec: &ActuatorSpec,
     mission: &Mission,
     data: &AircraftData,
@@ -309,6 +311,53 @@ fn elevons_sum(f: impl Fn(&str) -> Option<f64>) -> Option<f64> {
     Surface::ELEVONS.iter().map(|s| f(s.code())).sum()
 }
 
+/// A run's figures over the four elevons (None where an elevon lacks one): energies at the three
+/// boundaries, standby power and motion energy at the engine shaft, heat into fluid and
+/// electronics, and the largest of the segments' peak powers.
+#[derive(Debug, Clone, Copy, Default, Serialize, serde::Deserialize, PartialEq)]
+pub struct Totals {
+    pub energy_engine_shaft_j: Option<f64>,
+    pub energy_electrical_j: Option<f64>,
+    pub energy_hydraulic_input_j: Option<f64>,
+    pub standby_engine_shaft_w: Option<f64>,
+    pub motion_engine_shaft_j: Option<f64>,
+    pub heat_j: Option<f64>,
+    pub peak_power_w: Option<f64>,
+}
+
+impl Totals {
+    pub fn of(r: &Run) -> Totals {
+        let total = |b: fn(&AtBoundaries) -> Option<f64>| {
+            elevons_sum(|c| r.surfaces.get(c).and_then(|s| b(&s.energy_j)))
+        };
+        let split = |f: fn(&StandbyMotion) -> Option<f64>| {
+            elevons_sum(|c| r.surfaces.get(c).and_then(|s| f(&s.standby_and_motion)))
+        };
+        Totals {
+            energy_engine_shaft_j: total(|b| b.engine_shaft),
+            energy_electrical_j: total(|b| b.electrical),
+            energy_hydraulic_input_j: total(|b| b.hydraulic_input),
+            standby_engine_shaft_w: split(|s| s.standby_power_w.engine_shaft),
+            motion_engine_shaft_j: split(|s| s.motion_energy_j.engine_shaft),
+            heat_j: elevons_sum(|c| {
+                r.segments
+                    .iter()
+                    .map(|s| {
+                        s.surfaces
+                            .get(c)
+                            .and_then(|x| Some(x.heat_fluid_j? + x.heat_electronics_j?))
+                    })
+                    .sum()
+            }),
+            peak_power_w: r
+                .segments
+                .iter()
+                .filter_map(|s| elevons_sum(|c| s.surfaces.get(c).and_then(|x| x.peak_power_w)))
+                .fold(None, |m: Option<f64>, p| Some(m.map_or(p, |m| m.max(p)))),
+        }
+    }
+}
+
 fn kj(v: Option<f64>) -> String {
     v.map_or("—".to_string(), |v| format!("{:.1}", v / 1e3))
 }
@@ -318,34 +367,7 @@ fn markdown(runs: &[Run], mission: &Mission) -> String {
         "| actuator | engine shaft | electrical | hydraulic input | standby at the shaft | motion at the shaft | heat | largest power | passivated | wall clock |\n|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in runs {
-        let total = |b: fn(&AtBoundaries) -> Option<f64>| {
-            elevons_sum(|c| r.surfaces.get(c).and_then(|s| b(&s.energy_j)))
-        };
-        let standby = elevons_sum(|c| {
-            r.surfaces
-                .get(c)
-                .and_then(|s| s.standby_and_motion.standby_power_w.engine_shaft)
-        });
-        let motion = elevons_sum(|c| {
-            r.surfaces
-                .get(c)
-                .and_then(|s| s.standby_and_motion.motion_energy_j.engine_shaft)
-        });
-        let heat = elevons_sum(|c| {
-            r.segments
-                .iter()
-                .map(|s| {
-                    s.surfaces
-                        .get(c)
-                        .and_then(|x| Some(x.heat_fluid_j? + x.heat_electronics_j?))
-                })
-                .sum()
-        });
-        let peak = r
-            .segments
-            .iter()
-            .filter_map(|s| elevons_sum(|c| s.surfaces.get(c).and_then(|x| x.peak_power_w)))
-            .fold(None, |m: Option<f64>, p| Some(m.map_or(p, |m| m.max(p))));
+        let t = Totals::of(r);
         let ended = if r.completed { "" } else { " (ended early)" };
         // each surface's first passivation, and in which segment
         let passivated: Vec<String> = Surface::ELEVONS
@@ -367,13 +389,14 @@ fn markdown(runs: &[Run], mission: &Mission) -> String {
             md,
             "| {}{ended} | {} kJ | {} kJ | {} kJ | {} W | {} kJ | {} kJ | {} W | {passivated} | {:.0} s ({:.0}× real time) |",
             r.actuator,
-            kj(total(|b| b.engine_shaft)),
-            kj(total(|b| b.electrical)),
-            kj(total(|b| b.hydraulic_input)),
-            standby.map_or("—".to_string(), |w| format!("{w:.0}")),
-            kj(motion),
-            kj(heat),
-            peak.map_or("—".to_string(), |w| format!("{w:.0}")),
+            kj(t.energy_engine_shaft_j),
+            kj(t.energy_electrical_j),
+            kj(t.energy_hydraulic_input_j),
+            t.standby_engine_shaft_w
+                .map_or("—".to_string(), |w| format!("{w:.0}")),
+            kj(t.motion_engine_shaft_j),
+            kj(t.heat_j),
+            t.peak_power_w.map_or("—".to_string(), |w| format!("{w:.0}")),
             r.wall_clock_s,
             r.real_time_factor
         );
