@@ -2,16 +2,19 @@
 
 `vsdeha sweep --engine dask` calls this: each case is one task, run by a worker as the same
 program (`vsdeha sweep-case --cases FILE --case K`), whose JSON row comes back; the rows are
-written in case order to --rows. A case that cannot be flown comes back as {"failed": message}.
-Without --scheduler a LocalCluster of --workers processes, one thread each, is started (the
-flights are CPU-bound Rust; a process per core); with it, the running cluster at that address
-is used (its workers must see the same files at the same paths).
+written in case order to --rows. A case that fails in any way (the program's error, output that
+is not a row, a worker lost) comes back as {"failed": message}, the other rows kept. Without
+--scheduler a LocalCluster of --workers processes, one thread each, is started (the flights are
+CPU-bound Rust; a process a core) and closed at the end; with it, the running cluster at that
+address is used (its workers must see the same files at the same paths).
 """
 
 import argparse
+import contextlib
 import json
 import subprocess
 import sys
+import uuid
 
 
 def run_case(vsdeha, cases, k):
@@ -23,7 +26,10 @@ def run_case(vsdeha, cases, k):
     )
     if p.returncode != 0:
         return {"failed": f"case {k}: {p.stderr.strip()}"}
-    return json.loads(p.stdout)
+    try:
+        return json.loads(p.stdout)
+    except ValueError as e:
+        return {"failed": f"case {k}: its output is not a row ({e}): {p.stdout[:200]!r}"}
 
 
 def main():
@@ -36,29 +42,34 @@ def main():
     ap.add_argument("--workers", type=int, default=1, help="local cluster worker processes")
     a = ap.parse_args()
 
-    from dask.distributed import Client, LocalCluster
+    from dask.distributed import Client, LocalCluster, progress
 
-    if a.scheduler:
-        client = Client(a.scheduler)
-        cluster = None
-    else:
-        cluster = LocalCluster(
-            n_workers=a.workers,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-        )
-        client = Client(cluster)
-    try:
+    # a key of this run's own: a shared cluster keeps other sweeps' results under theirs
+    run = uuid.uuid4().hex
+    with contextlib.ExitStack() as stack:
+        if a.scheduler:
+            client = stack.enter_context(Client(a.scheduler))
+        else:
+            cluster = stack.enter_context(
+                LocalCluster(
+                    n_workers=a.workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    dashboard_address=None,
+                )
+            )
+            client = stack.enter_context(Client(cluster))
         futures = [
-            client.submit(run_case, a.vsdeha, a.cases, k, pure=False, key=f"case-{k}")
+            client.submit(run_case, a.vsdeha, a.cases, k, pure=False, key=f"vsdeha-{run}-{k}")
             for k in range(a.count)
         ]
-        rows = client.gather(futures)
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        progress(futures)
+        rows = []
+        for k, f in enumerate(futures):
+            try:
+                rows.append(f.result())
+            except Exception as e:  # a worker lost, a task cancelled
+                rows.append({"failed": f"case {k}: {type(e).__name__}: {e}"})
     with open(a.rows, "w") as f:
         json.dump(rows, f)
     return 0

@@ -293,6 +293,9 @@ struct Start {
 
 type Reply = Box<dyn Any + Send>;
 
+/// A worker's reply when its job panicked.
+struct WorkerPanicked;
+
 /// How long a thread waits for a message by spinning before it sleeps: a flight's step comes
 /// round in tens of microseconds, sooner than a sleeping thread is woken (its futex wake-up
 /// cost more than the parallel step saved), so the threads spin from step to step and sleep
@@ -329,34 +332,55 @@ impl Worker {
     fn spawn(import: Arc<Fmi2Import>, setup: Setup, starts: Vec<(usize, Start)>) -> Worker {
         let (jobs, job_rx) = mpsc::channel::<Job>();
         let (reply_tx, replies) = mpsc::channel::<Reply>();
-        let thread = std::thread::spawn(move || {
-            let import = import;
-            let opened: Result<Vec<Lane>, String> = starts
-                .iter()
-                .map(|(k, s)| Lane::open(&import, &setup, *k, s))
-                .collect();
-            let mut lanes = match opened {
-                Ok(lanes) => {
-                    let _ = reply_tx.send(Box::new(Ok::<(), String>(())));
-                    lanes
+        let thread = std::thread::Builder::new()
+            .name("elevons".into())
+            .spawn(move || {
+                let import = import;
+                let opened: Result<Vec<Lane>, String> = starts
+                    .iter()
+                    .map(|(k, s)| Lane::open(&import, &setup, *k, s))
+                    .collect();
+                let mut lanes = match opened {
+                    Ok(lanes) => {
+                        let _ = reply_tx.send(Box::new(Ok::<(), String>(())));
+                        lanes
+                    }
+                    Err(e) => {
+                        let _ = reply_tx.send(Box::new(Err::<(), String>(e)));
+                        return;
+                    }
+                };
+                while let Some(job) = receive(&job_rx) {
+                    // a panic in a job (a bug) ends this worker, and its reply says so
+                    let reply =
+                        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job(&mut lanes)));
+                    let ended = reply.is_err();
+                    let reply = reply.unwrap_or_else(|_| Box::new(WorkerPanicked));
+                    if reply_tx.send(reply).is_err() || ended {
+                        break;
+                    }
                 }
-                Err(e) => {
-                    let _ = reply_tx.send(Box::new(Err::<(), String>(e)));
-                    return;
-                }
-            };
-            while let Some(job) = receive(&job_rx) {
-                if reply_tx.send(job(&mut lanes)).is_err() {
-                    break;
+                // the instances go before the import they were made from
+                drop(lanes);
+            });
+        match thread {
+            Ok(thread) => Worker {
+                jobs: Some(jobs),
+                replies,
+                thread: Some(thread),
+            },
+            Err(e) => {
+                // no thread: the opening reply says why, the jobs find the channel closed
+                let (tx, replies) = mpsc::channel::<Reply>();
+                let _ = tx.send(Box::new(Err::<(), String>(format!(
+                    "starting an elevon worker thread: {e}"
+                ))));
+                Worker {
+                    jobs: None,
+                    replies,
+                    thread: None,
                 }
             }
-            // the instances go before the import they were made from
-            drop(lanes);
-        });
-        Worker {
-            jobs: Some(jobs),
-            replies,
-            thread: Some(thread),
         }
     }
 
@@ -370,6 +394,9 @@ impl Worker {
     fn collect<T: 'static>(&self) -> Result<T, String> {
         let reply = receive(&self.replies)
             .ok_or_else(|| "an elevon worker thread has ended".to_string())?;
+        if reply.is::<WorkerPanicked>() {
+            return Err("an elevon worker thread panicked (a bug: please report it)".into());
+        }
         reply
             .downcast::<T>()
             .map(|b| *b)
@@ -393,8 +420,9 @@ pub struct FmuElevons {
     workers: Vec<Worker>,
     // the instances borrow the import's unpacked files: it is dropped after them
     _import: Arc<Fmi2Import>,
-    /// which worker holds instance k (None: this thread)
-    owner: Vec<Option<usize>>,
+    /// instance k is in group k mod groups: group 0 on this thread, group g on worker g − 1
+    groups: usize,
+    instances: usize,
     time_s: f64,
     /// the engine-shaft parameters, where the FMU has them
     pub boundary_parameters: Option<crate::standby::BoundaryParameters>,
@@ -580,9 +608,8 @@ impl FmuElevons {
             local,
             workers,
             _import: import,
-            owner: (0..starts.len())
-                .map(|k| (k % groups).checked_sub(1))
-                .collect(),
+            groups,
+            instances: starts.len(),
             time_s: 0.0,
             boundary_parameters: None,
         };
@@ -599,51 +626,54 @@ impl FmuElevons {
     }
 
     /// Runs `f` on every instance, the workers' groups on their threads while this thread runs
-    /// its own, and hands each result to `put` with its instance's index. Every worker's reply
-    /// is taken before an error is returned, so the next call's replies stay in turn.
+    /// its own, and hands each result to `put` with its instance's index. Every instance runs
+    /// `f` even when another's fails, and the error returned is the lowest instance's, so a
+    /// failed call leaves the instances as one thread would (the serial step does the same);
+    /// every worker's reply is taken before returning, so the next call's replies stay in turn.
     fn each<R, F>(&mut self, f: F, mut put: impl FnMut(usize, R)) -> Result<(), String>
     where
         R: Send + 'static,
         F: Fn(&mut Lane) -> Result<R, String> + Clone + Send + 'static,
     {
-        let mut first_error = None;
-        let mut sent = 0;
-        for w in &self.workers {
-            let f = f.clone();
-            let job: Job = Box::new(move |lanes: &mut [Lane]| {
-                let r: Result<Vec<(usize, R)>, String> =
-                    lanes.iter_mut().map(|l| Ok((l.k, f(l)?))).collect();
-                Box::new(r)
-            });
-            match w.submit(job) {
-                Ok(()) => sent += 1,
-                Err(e) => {
-                    first_error.get_or_insert(e);
-                    break;
-                }
-            }
-        }
+        type Results<R> = Vec<(usize, Result<R, String>)>;
+        let mut errors: Vec<(usize, String)> = Vec::new();
+        let sent: Vec<bool> = self
+            .workers
+            .iter()
+            .map(|w| {
+                let f = f.clone();
+                let job: Job = Box::new(move |lanes: &mut [Lane]| {
+                    let r: Results<R> = lanes.iter_mut().map(|l| (l.k, f(l))).collect();
+                    Box::new(r)
+                });
+                w.submit(job)
+                    .map_err(|e| errors.push((usize::MAX, e)))
+                    .is_ok()
+            })
+            .collect();
         for l in &mut self.local {
             match f(l) {
                 Ok(r) => put(l.k, r),
-                Err(e) => {
-                    first_error.get_or_insert(e);
-                    break;
-                }
+                Err(e) => errors.push((l.k, e)),
             }
         }
-        for w in &self.workers[..sent] {
-            match w
-                .collect::<Result<Vec<(usize, R)>, String>>()
-                .and_then(|r| r)
-            {
-                Ok(v) => v.into_iter().for_each(|(k, r)| put(k, r)),
-                Err(e) => {
-                    first_error.get_or_insert(e);
+        for (w, _) in self.workers.iter().zip(sent).filter(|(_, sent)| *sent) {
+            match w.collect::<Results<R>>() {
+                Ok(v) => {
+                    for (k, r) in v {
+                        match r {
+                            Ok(r) => put(k, r),
+                            Err(e) => errors.push((k, e)),
+                        }
+                    }
                 }
+                Err(e) => errors.push((usize::MAX, e)),
             }
         }
-        first_error.map_or(Ok(()), Err)
+        match errors.into_iter().min_by_key(|(k, _)| *k) {
+            Some((_, e)) => Err(e),
+            None => Ok(()),
+        }
     }
 
     /// Runs `f` on instance `k`, on whichever thread holds it.
@@ -652,9 +682,11 @@ impl FmuElevons {
         k: usize,
         f: impl FnOnce(&mut Lane) -> Result<R, String> + Send + 'static,
     ) -> Result<R, String> {
-        match self.owner.get(k) {
-            None => Err(format!("no elevon {k}")),
-            Some(None) => {
+        if k >= self.instances {
+            return Err(format!("no elevon {k}"));
+        }
+        match (k % self.groups).checked_sub(1) {
+            None => {
                 let lane = self
                     .local
                     .iter_mut()
@@ -662,8 +694,8 @@ impl FmuElevons {
                     .ok_or_else(|| format!("no elevon {k}"))?;
                 f(lane)
             }
-            Some(Some(w)) => {
-                let worker = &self.workers[*w];
+            Some(w) => {
+                let worker = &self.workers[w];
                 worker.submit(Box::new(move |lanes: &mut [Lane]| {
                     let r = match lanes.iter_mut().find(|l| l.k == k) {
                         Some(lane) => f(lane),
@@ -686,9 +718,18 @@ impl FmuElevons {
     ) -> Result<(), String> {
         let time_s = self.time_s;
         if self.workers.is_empty() {
-            // one thread: no copies of the inputs
+            // one thread: no copies of the inputs; every instance steps, as in `each`
+            let mut first_error = None;
             for l in &mut self.local {
-                out[l.k] = l.step(time_s, dt, commands[l.k], hinge[l.k])?;
+                match l.step(time_s, dt, commands[l.k], hinge[l.k]) {
+                    Ok(d) => out[l.k] = d,
+                    Err(e) => {
+                        first_error.get_or_insert(e);
+                    }
+                }
+            }
+            if let Some(e) = first_error {
+                return Err(e);
             }
         } else {
             let inputs: Arc<[(f64, f64)]> =

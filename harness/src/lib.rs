@@ -38,3 +38,8 @@ pub fn default_resources() -> PathBuf {
         .find(|p| p.join("vsdeha").is_dir())
         .unwrap_or_else(|| PathBuf::from("resources"))
 }
+
+/// The threads this machine runs at once (1 where it cannot tell).
+pub fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}

@@ -358,7 +358,8 @@ impl Totals {
     }
 }
 
-fn kj(v: Option<f64>) -> String {
+/// Joules as kJ to a tenth, "—" for none.
+pub(crate) fn kj(v: Option<f64>) -> String {
     v.map_or("—".to_string(), |v| format!("{:.1}", v / 1e3))
 }
 
@@ -447,12 +448,11 @@ fn machine() -> String {
                 .map(|s| s.trim().to_string())
         })
         .unwrap_or_else(|| "unknown processor".into());
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    format!("{cpu}, {threads} threads")
+    format!("{cpu}, {} threads", crate::cores())
 }
 
 pub fn run(resources: &Path, a: MissionArgs) -> Result<Vec<Run>, String> {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let cores = crate::cores();
     if a.elevon_threads as usize > cores {
         return Err(format!(
             "--elevon-threads {}: this machine runs {cores} threads at once, and threads beyond them spin against each other (a flight many times slower)",

@@ -3,16 +3,11 @@
 //! one table (`results.csv`, `results.json`) and one chart.
 //!
 //! The cases run on this machine's cores (`--engine local`), or on a Dask cluster
-//! (`--engine dask`): a local one of `--workers` processes, or the cluster whose scheduler
-//! `--scheduler` names. Dask because it is pure Python from PyPI (installed into `.venv` by
-//! `scripts/python-env.sh`, which the tests' command runs), its `LocalCluster` is the same
-//! engine on one machine as on many, and one client reaches a cluster however it was started:
-//! `dask scheduler` and `dask worker` over SSH, or as Slurm, PBS or Kubernetes jobs through
-//! dask-jobqueue. Ray runs its own cluster services and a large wheel, a Slurm array needs
-//! slurmctld and munge: neither can be set up by the README's commands. On Dask each case is
-//! this same program (`vsdeha sweep-case`) run by a worker on the expanded plan, so a case gives
-//! the same numbers whichever engine runs it; a cluster's workers must see the repository's
-//! files at the same paths (a shared file system, as on a Slurm cluster).
+//! (`--engine dask`, the README says why Dask): a local one of `--workers` processes, or the
+//! cluster whose scheduler `--scheduler` names. On Dask each case is this same program
+//! (`vsdeha sweep-case`) run by a worker on the expanded plan, so a case gives the same numbers
+//! whichever engine runs it; a cluster's workers must see the repository's files at the same
+//! paths (a shared file system, as on a Slurm cluster).
 
 use crate::actuator_run::{resolve, ActuatorSpec};
 use crate::mission::{fly, Run, Totals};
@@ -26,6 +21,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use toml::Spanned;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Engine {
@@ -62,11 +58,11 @@ pub struct SweepArgs {
 pub struct PlanFile {
     pub description: String,
     /// mission files, relative to the resources directory
-    pub missions: Vec<String>,
+    pub missions: Vec<Spanned<String>>,
     /// each case's turbulent segments draw from their own seeds plus one of these (0: the
     /// mission as written)
     #[serde(default = "as_written")]
-    pub turbulence_seed_offsets: Vec<u64>,
+    pub turbulence_seed_offsets: Spanned<Vec<u64>>,
     /// keep every case's timeseries (by default only the table is kept)
     #[serde(default)]
     pub keep_timeseries: bool,
@@ -74,19 +70,22 @@ pub struct PlanFile {
     pub actuators: Vec<PlanActuator>,
 }
 
-fn as_written() -> Vec<u64> {
-    vec![0]
+fn as_written() -> Spanned<Vec<u64>> {
+    Spanned::new(0..0, vec![0])
 }
 
-/// An actuator and its grid: every combination of its parameters' values (FMU parameter names,
-/// SI units, set as the FMU declares them).
+/// An actuator and its grid (FMU parameter names, SI units, set as the FMU declares them):
+/// every one of its `variants` (parameters that go together, a supply pressure and the piston
+/// sized for it, say) with every combination of its `parameters`' values.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlanActuator {
     /// an FMU this project packages, or an FMU file
-    pub name: String,
+    pub name: Spanned<String>,
     #[serde(default)]
-    pub parameters: BTreeMap<String, Vec<f64>>,
+    pub parameters: BTreeMap<Spanned<String>, Vec<f64>>,
+    #[serde(default)]
+    pub variants: Vec<Spanned<BTreeMap<String, f64>>>,
 }
 
 /// One case of the grid, as a worker runs it.
@@ -121,6 +120,9 @@ pub struct Row {
     pub actuator: String,
     pub seed_offset: u64,
     pub parameters: BTreeMap<String, f64>,
+    /// false: the case could not be flown at all (`error` says why)
+    pub flown: bool,
+    /// flown to the mission's end
     pub completed: bool,
     pub error: Option<String>,
     pub flown_s: f64,
@@ -129,13 +131,13 @@ pub struct Row {
 }
 
 /// Every combination of `parameters`' values, the last name varying fastest.
-fn combinations(parameters: &BTreeMap<String, Vec<f64>>) -> Vec<Vec<(String, f64)>> {
+fn combinations(parameters: &BTreeMap<Spanned<String>, Vec<f64>>) -> Vec<Vec<(String, f64)>> {
     parameters.iter().fold(vec![vec![]], |acc, (name, values)| {
         acc.iter()
             .flat_map(|c| {
                 values.iter().map(move |&v| {
                     let mut c = c.clone();
-                    c.push((name.clone(), v));
+                    c.push((name.get_ref().clone(), v));
                     c
                 })
             })
@@ -144,76 +146,108 @@ fn combinations(parameters: &BTreeMap<String, Vec<f64>>) -> Vec<Vec<(String, f64
 }
 
 /// Reads the plan, packages its actuators into `out/fmu`, and expands the grid: missions
-/// (outer), then actuators, their parameter combinations, then the seed offsets. Every variant
-/// is instantiated once before anything is flown, so a parameter the FMU lacks or refuses is
-/// named now, with the plan's line.
+/// (outer), then actuators, their variants and parameter combinations, then the seed offsets.
+/// Before anything is flown each value is set on an instance of its FMU alone, then each
+/// variant's parameters together, so a parameter the FMU lacks or refuses is named with the
+/// plan's line where it is written.
 pub fn expand(plan: &Path, resources: &Path, out: &Path) -> Result<Cases, String> {
     let text = std::fs::read_to_string(plan).map_err(|e| format!("{}: {e}", plan.display()))?;
     let origin = plan.display().to_string();
     let file: PlanFile = aircraft::toml_file::parse(&text, &origin)?;
-    let line_of = |needle: &str| {
-        text.lines()
-            .position(|l| l.contains(needle))
-            .map_or(0, |i| i + 1)
-    };
+    let line =
+        |span: std::ops::Range<usize>| text[..span.start.min(text.len())].matches('\n').count() + 1;
     if file.missions.is_empty() || file.actuators.is_empty() {
         return Err(format!(
             "{origin}: a plan needs at least one mission and one [[actuator]]"
         ));
     }
-    if file.turbulence_seed_offsets.is_empty() {
+    if file.turbulence_seed_offsets.get_ref().is_empty() {
         return Err(format!(
             "{origin}: line {}: field 'turbulence_seed_offsets' is empty (leave it out for the missions as written)",
-            line_of("turbulence_seed_offsets")
+            line(file.turbulence_seed_offsets.span())
         ));
     }
-    let mut missions = Vec::new();
     for m in &file.missions {
-        let path = resources.join(m);
-        let loaded = Mission::load(&path, resources)
-            .map_err(|e| format!("{origin}: line {}: mission '{m}': {e}", line_of(m)))?;
-        missions.push((m.clone(), path, loaded));
+        Mission::load(&resources.join(m.get_ref()), resources).map_err(|e| {
+            format!(
+                "{origin}: line {}: mission '{}': {e}",
+                line(m.span()),
+                m.get_ref()
+            )
+        })?;
     }
     let fmu_dir = out.join("fmu");
     let mut variants: Vec<(ActuatorSpec, Vec<(String, f64)>)> = Vec::new();
     for a in &file.actuators {
-        let at = line_of(&format!("\"{}\"", a.name));
-        let spec = resolve(&a.name, resources, &fmu_dir)
-            .map_err(|e| format!("{origin}: line {at}: {e}"))?;
-        for (name, values) in &a.parameters {
-            if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
+        let (name, at) = (a.name.get_ref(), line(a.name.span()));
+        let spec =
+            resolve(name, resources, &fmu_dir).map_err(|e| format!("{origin}: line {at}: {e}"))?;
+        // the FMU's own checks of a parameter: its name, its type, its range
+        let check = |parameters: &[(String, f64)], at: usize| {
+            let start = crate::fmu_elevons::InstanceStart {
+                name: "plan-check",
+                surface_inertia_kg_m2: 1.0,
+                command_rad: 0.0,
+                hinge_moment_nm: 0.0,
+            };
+            crate::fmu_elevons::FmuElevons::named(&spec.path, parameters, &[start], 1e-3, 0.0, 1)
+                .map(|_| ())
+                .map_err(|e| format!("{origin}: line {at}: actuator '{name}': {e}"))
+        };
+        for (parameter, values) in &a.parameters {
+            let at = line(parameter.span());
+            if values.is_empty() {
                 return Err(format!(
-                    "{origin}: line {}: actuator '{}': parameter '{name}' needs finite values",
-                    line_of(name),
-                    a.name
+                    "{origin}: line {at}: actuator '{name}': parameter '{}' has no values",
+                    parameter.get_ref()
                 ));
             }
+            for &v in values {
+                check(&[(parameter.get_ref().clone(), v)], at)?;
+            }
         }
-        for parameters in combinations(&a.parameters) {
-            // the FMU's own checks: the name, its type, its range
-            crate::fmu_elevons::FmuElevons::new(
-                &spec.path,
-                &parameters,
-                [1.0; 4],
-                [0.0; 4],
-                [0.0; 4],
-                1e-3,
-                0.0,
-                1,
-            )
-            .map_err(|e| format!("{origin}: line {at}: actuator '{}': {e}", a.name))?;
-            variants.push((spec.clone(), parameters));
+        for v in &a.variants {
+            let at = line(v.span());
+            if let Some(p) = a
+                .parameters
+                .keys()
+                .find(|p| v.get_ref().contains_key(p.get_ref()))
+            {
+                return Err(format!(
+                    "{origin}: line {at}: actuator '{name}': parameter '{}' is both in a variant and in the grid (line {})",
+                    p.get_ref(),
+                    line(p.span())
+                ));
+            }
+            let together: Vec<(String, f64)> =
+                v.get_ref().iter().map(|(n, v)| (n.clone(), *v)).collect();
+            check(&together, at)?;
+        }
+        let together: Vec<Vec<(String, f64)>> = if a.variants.is_empty() {
+            vec![vec![]]
+        } else {
+            a.variants
+                .iter()
+                .map(|v| v.get_ref().iter().map(|(n, v)| (n.clone(), *v)).collect())
+                .collect()
+        };
+        for variant in &together {
+            for grid in combinations(&a.parameters) {
+                let parameters: Vec<(String, f64)> = variant.iter().cloned().chain(grid).collect();
+                check(&parameters, at)?;
+                variants.push((spec.clone(), parameters));
+            }
         }
     }
     let mut cases = Vec::new();
-    for (mission, path, _) in &missions {
+    for mission in &file.missions {
         for (spec, parameters) in &variants {
-            for &seed_offset in &file.turbulence_seed_offsets {
+            for &seed_offset in file.turbulence_seed_offsets.get_ref() {
                 let index = cases.len();
                 cases.push(Case {
                     index,
-                    mission: mission.clone(),
-                    mission_path: path.clone(),
+                    mission: mission.get_ref().clone(),
+                    mission_path: resources.join(mission.get_ref()),
                     actuator: spec.name().to_string(),
                     fmu: spec.path.clone(),
                     parameters: parameters.clone(),
@@ -263,11 +297,45 @@ pub fn run_case(cases: &Cases, index: usize) -> Result<Row, String> {
         actuator: case.actuator.clone(),
         seed_offset: case.seed_offset,
         parameters: case.parameters.iter().cloned().collect(),
+        flown: true,
         completed: run.completed,
         error: run.error.clone(),
         flown_s: run.flown_s,
         totals: Totals::of(&run),
     })
+}
+
+impl Row {
+    /// A case that could not be flown at all: its row says why.
+    fn failed(case: &Case, error: String) -> Row {
+        Row {
+            case: case.index,
+            mission: case.mission.clone(),
+            actuator: case.actuator.clone(),
+            seed_offset: case.seed_offset,
+            parameters: case.parameters.iter().cloned().collect(),
+            flown: false,
+            completed: false,
+            error: Some(error),
+            flown_s: 0.0,
+            totals: Totals::default(),
+        }
+    }
+}
+
+/// A CSV field: quoted, inner quotes doubled, when it holds a comma, a quote or a line break.
+fn field(s: &str) -> std::borrow::Cow<'_, str> {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\"")).into()
+    } else {
+        s.into()
+    }
+}
+
+/// A figure's CSV field: empty where there is none (or it is not finite).
+fn number(v: Option<f64>) -> String {
+    v.filter(|v| v.is_finite())
+        .map_or(String::new(), |v| v.to_string())
 }
 
 /// The table: one line a case, a column a swept parameter (empty where the case's actuator
@@ -279,39 +347,50 @@ pub fn csv(rows: &[Row]) -> String {
         .collect();
     let mut s = String::from("case,mission,actuator,turbulence_seed_offset");
     for n in &names {
-        let _ = write!(s, ",{n}");
+        let _ = write!(s, ",{}", field(n));
     }
-    s.push_str(",completed,flown_s,energy_engine_shaft_j,energy_electrical_j,energy_hydraulic_input_j,standby_engine_shaft_w,motion_engine_shaft_j,heat_j,peak_power_w,error\n");
-    let o = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+    s.push_str(",flown,completed,flown_s,energy_engine_shaft_j,energy_electrical_j,energy_hydraulic_input_j,standby_engine_shaft_w,motion_engine_shaft_j,heat_j,peak_power_w,error\n");
     for r in rows {
         let _ = write!(
             s,
             "{},{},{},{}",
-            r.case, r.mission, r.actuator, r.seed_offset
+            r.case,
+            field(&r.mission),
+            field(&r.actuator),
+            r.seed_offset
         );
         for n in &names {
-            let _ = write!(s, ",{}", o(r.parameters.get(*n).copied()));
+            let _ = write!(s, ",{}", number(r.parameters.get(*n).copied()));
         }
         let t = &r.totals;
         let _ = writeln!(
             s,
-            ",{},{},{},{},{},{},{},{},{},{}",
+            ",{},{},{},{},{},{},{},{},{},{},{}",
+            r.flown,
             r.completed,
-            r.flown_s,
-            o(t.energy_engine_shaft_j),
-            o(t.energy_electrical_j),
-            o(t.energy_hydraulic_input_j),
-            o(t.standby_engine_shaft_w),
-            o(t.motion_engine_shaft_j),
-            o(t.heat_j),
-            o(t.peak_power_w),
-            // one field: quoted, inner quotes doubled
-            r.error
-                .as_deref()
-                .map_or(String::new(), |e| format!("\"{}\"", e.replace('"', "\"\"")))
+            number(Some(r.flown_s)),
+            number(t.energy_engine_shaft_j),
+            number(t.energy_electrical_j),
+            number(t.energy_hydraulic_input_j),
+            number(t.standby_engine_shaft_w),
+            number(t.motion_engine_shaft_j),
+            number(t.heat_j),
+            number(t.peak_power_w),
+            field(r.error.as_deref().unwrap_or(""))
         );
     }
     s
+}
+
+/// The repository: where `scripts/` and `.venv` are (beside the resources in use, else the
+/// one this program was built from).
+fn repository(resources: &Path) -> PathBuf {
+    let beside = resources.parent().unwrap_or(Path::new("."));
+    if beside.join("scripts/sweep_dask.py").is_file() {
+        beside.to_path_buf()
+    } else {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+    }
 }
 
 /// The Python the Dask engine runs: `VSDEHA_PYTHON`, else the repository's `.venv`.
@@ -321,12 +400,13 @@ fn python(repo: &Path) -> PathBuf {
         .unwrap_or_else(|| repo.join(".venv/bin/python"))
 }
 
-/// Runs every case on Dask through `scripts/sweep_dask.py`; the rows in case order.
+/// Runs every case on Dask through `scripts/sweep_dask.py`; the rows in case order (a case
+/// the cluster could not run, its row saying why).
 fn on_dask(
     a: &SweepArgs,
+    cases: &Cases,
     cases_file: &Path,
     repo: &Path,
-    count: usize,
 ) -> Result<Vec<Row>, String> {
     let script = repo.join("scripts/sweep_dask.py");
     if !script.is_file() {
@@ -350,7 +430,7 @@ fn on_dask(
         ));
     }
     let exe = std::env::current_exe().map_err(|e| format!("this program's path: {e}"))?;
-    let rows_file = a.out.join("rows.json");
+    let rows_file = cases_file.with_file_name("rows.json");
     let mut cmd = std::process::Command::new(&py);
     cmd.arg(&script)
         .arg("--vsdeha")
@@ -358,20 +438,20 @@ fn on_dask(
         .arg("--cases")
         .arg(cases_file)
         .arg("--count")
-        .arg(count.to_string())
+        .arg(cases.cases.len().to_string())
         .arg("--rows")
         .arg(&rows_file);
-    match (&a.scheduler, a.workers) {
-        (Some(s), _) => {
-            cmd.arg("--scheduler").arg(s);
-        }
-        (None, w) => {
-            let w =
-                w.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-            cmd.arg("--workers").arg(w.to_string());
-        }
-    }
-    let status = cmd.status().map_err(|e| format!("{}: {e}", py.display()))?;
+    match &a.scheduler {
+        Some(s) => cmd.arg("--scheduler").arg(s),
+        None => cmd
+            .arg("--workers")
+            .arg(a.workers.unwrap_or_else(crate::cores).to_string()),
+    };
+    // the driver's own output (its progress bar) goes to standard error
+    let status = cmd
+        .stdout(std::process::Stdio::from(std::io::stderr()))
+        .status()
+        .map_err(|e| format!("{}: {e}", py.display()))?;
     if !status.success() {
         return Err(format!(
             "the Dask driver {} failed ({status})",
@@ -380,20 +460,35 @@ fn on_dask(
     }
     let text =
         std::fs::read_to_string(&rows_file).map_err(|e| format!("{}: {e}", rows_file.display()))?;
-    let replies: Vec<Result<Row, String>> = serde_json::from_str::<Vec<serde_json::Value>>(&text)
-        .map_err(|e| format!("{}: {e}", rows_file.display()))?
+    let replies: Vec<serde_json::Value> =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", rows_file.display()))?;
+    if replies.len() != cases.cases.len() {
+        return Err(format!(
+            "{}: {} rows for {} cases",
+            rows_file.display(),
+            replies.len(),
+            cases.cases.len()
+        ));
+    }
+    Ok(replies
         .into_iter()
-        .map(|v| match v.get("failed") {
-            Some(e) => Err(e.as_str().unwrap_or("a case failed").to_string()),
-            None => serde_json::from_value(v).map_err(|e| e.to_string()),
+        .zip(&cases.cases)
+        .map(|(v, case)| match v.get("failed") {
+            Some(e) => Row::failed(case, e.as_str().unwrap_or("the case failed").to_string()),
+            None => serde_json::from_value(v)
+                .unwrap_or_else(|e| Row::failed(case, format!("its row: {e}"))),
         })
-        .collect();
-    replies.into_iter().collect()
+        .collect())
 }
 
 pub fn run(resources: &Path, a: SweepArgs) -> Result<Vec<Row>, String> {
     if a.engine == Engine::Local && (a.scheduler.is_some() || a.workers.is_some()) {
         return Err("--scheduler and --workers are for --engine dask".into());
+    }
+    if a.scheduler.is_some() && a.workers.is_some() {
+        return Err(
+            "--workers sizes a local cluster: a running one (--scheduler) has its own".into(),
+        );
     }
     if a.workers == Some(0) {
         return Err("--workers 0: a cluster needs at least one worker".into());
@@ -411,7 +506,8 @@ pub fn run(resources: &Path, a: SweepArgs) -> Result<Vec<Row>, String> {
     .map_err(|e| format!("{}: {e}", cases_file.display()))?;
     let n = cases.cases.len();
     eprintln!(
-        "sweep: {n} cases ({}), on {}",
+        "sweep: {n} case{} ({}), on {}",
+        if n == 1 { "" } else { "s" },
         plan.display(),
         match (a.engine, &a.scheduler) {
             (Engine::Local, _) => "this machine's cores".to_string(),
@@ -428,29 +524,21 @@ pub fn run(resources: &Path, a: SweepArgs) -> Result<Vec<Row>, String> {
                     .unwrap_or_else(|_| ProgressStyle::default_bar())
                     .progress_chars("=> "),
             );
-            let rows = (0..n)
-                .into_par_iter()
-                .map(|k| {
-                    let r = run_case(&cases, k);
+            let rows: Vec<Row> = cases
+                .cases
+                .par_iter()
+                .map(|case| {
+                    let r = run_case(&cases, case.index).unwrap_or_else(|e| Row::failed(case, e));
                     bar.inc(1);
                     r
                 })
-                .collect::<Result<Vec<Row>, String>>()?;
+                .collect();
             bar.finish_and_clear();
             rows
         }
-        Engine::Dask => {
-            let repo = resources.parent().unwrap_or(Path::new("."));
-            on_dask(&a, &cases_file, repo, n)?
-        }
+        Engine::Dask => on_dask(&a, &cases, &cases_file, &repository(&resources))?,
     };
     let wall = started.elapsed().as_secs_f64();
-    if rows.iter().enumerate().any(|(k, r)| r.case != k) || rows.len() != n {
-        return Err(format!(
-            "the engine returned {} rows for {n} cases, or out of order",
-            rows.len()
-        ));
-    }
     let write = |name: &str, text: String| {
         let path = out.join(name);
         std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
@@ -470,9 +558,22 @@ pub fn run(resources: &Path, a: SweepArgs) -> Result<Vec<Row>, String> {
     }
     print!("{}", markdown(&rows));
     println!(
-        "\n{n} cases in {wall:.0} s of wall time; wrote {}/results.csv, results.json, energy.png/svg",
+        "\n{n} case{} in {wall:.0} s of wall time; wrote {}/results.csv, results.json, energy.png/svg",
+        if n == 1 { "" } else { "s" },
         out.display()
     );
+    let failed: Vec<String> = rows
+        .iter()
+        .filter(|r| !r.flown)
+        .map(|r| format!("case {}: {}", r.case, r.error.as_deref().unwrap_or("")))
+        .collect();
+    if !failed.is_empty() {
+        return Err(format!(
+            "{} of {n} cases could not be flown (results.csv has each one's error); the first: {}",
+            failed.len(),
+            failed[0]
+        ));
+    }
     Ok(rows)
 }
 
@@ -497,7 +598,7 @@ fn markdown(rows: &[Row]) -> String {
     let mut md = String::from(
         "| case | mission | seed offset | actuator and parameters | engine shaft kJ | standby W | motion kJ | completed |\n|---|---|---|---|---|---|---|---|\n",
     );
-    let kj = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{:.1}", v / 1e3));
+    use crate::mission::kj;
     for r in rows {
         let t = &r.totals;
         let _ = writeln!(
@@ -541,9 +642,7 @@ fn chart(out: &Path, rows: &[Row]) -> Result<(), String> {
                 .iter()
                 .map(|d| {
                     rows.iter()
-                        .find(|r| {
-                            &variant(r) == v && &format!("{} +{}", r.mission, r.seed_offset) == d
-                        })
+                        .find(|r| &variant(r) == v && &draw(r) == d)
                         .and_then(|r| {
                             r.totals
                                 .energy_engine_shaft_j

@@ -149,11 +149,9 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
 
     // 4. one flight's four elevons, VSDEHA FMUs, stepped on this thread and on the machine's
     //    cores (the aircraft stays on the flight's thread)
-    let cores = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(4);
+    let cores = crate::cores().min(4);
     let mut elevon_walls = Vec::new();
-    for threads in [1, cores] {
+    for threads in if cores > 1 { vec![1, cores] } else { vec![1] } {
         let wall = best(a.repeat, || {
             let mut f = Flight::new(data.clone(), rt.clone())?;
             let mut el =
@@ -164,12 +162,16 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         })?;
         elevon_walls.push(wall);
     }
-    println!(
-        "roll-turn with VSDEHA FMUs on the four elevons, pre-roll included: {:.2} s on one thread, {:.2} s with the elevons on {cores} ({:.2}× faster)",
-        elevon_walls[0],
-        elevon_walls[1],
-        elevon_walls[0] / elevon_walls[1]
-    );
+    match elevon_walls[..] {
+        [one, on_cores] => println!(
+            "roll-turn with VSDEHA FMUs on the four elevons, pre-roll included: {one:.2} s on one thread, {on_cores:.2} s with the elevons on {cores} ({:.2}× faster)",
+            one / on_cores
+        ),
+        _ => println!(
+            "roll-turn with VSDEHA FMUs on the four elevons, pre-roll included: {:.2} s on this machine's one thread",
+            elevon_walls[0]
+        ),
+    }
 
     // 5. the whole default comparison, as `vsdeha roll-turn` runs it: packaging, every
     //    architecture on the four elevons in parallel, files, charts

@@ -85,6 +85,9 @@ fn a_plan_on_a_local_dask_cluster_gives_the_serial_table() {
         std::fs::read_to_string(out.join("results.csv")).unwrap()
     };
     let local = table(&["--engine", "local"], "local");
+    // the chart has a bar a case (and the background, the legend's swatches)
+    let svg = std::fs::read_to_string(dir.join("local/energy.svg")).unwrap();
+    assert!(svg.matches("<rect").count() >= 6 + 2, "a blank chart");
     let dask = table(&["--engine", "dask", "--workers", "2"], "dask");
     assert!(local == dask, "local:\n{local}\ndask:\n{dask}");
 
@@ -135,7 +138,7 @@ fn a_plan_the_fmus_cannot_fly_is_refused_naming_the_line() {
     let name = ideal.to_str().unwrap();
     refused(
         &format!("[[actuator]]\nname = {name:?}\nparameters = {{ no_such_thing = [1.0] }}\n"),
-        &["line 5", "no parameter 'no_such_thing'"],
+        &["line 6", "no parameter 'no_such_thing'"],
     );
     refused(
         &format!("[[actuator]]\nname = {name:?}\nspeed = 3\n"),
@@ -147,6 +150,6 @@ fn a_plan_the_fmus_cannot_fly_is_refused_naming_the_line() {
             "[[actuator]]\nname = {:?}\nparameters = {{ null_leakage = [1.0] }}\n",
             sha.to_str().unwrap()
         ),
-        &["line 5", "parameter 'null_leakage' = 1", "refused"],
+        &["line 6", "parameter 'null_leakage' = 1", "refused"],
     );
 }

@@ -3,7 +3,8 @@
 //! instance computes the same whichever thread steps it (FMI 2.0 lets each instance be called
 //! from one thread at a time; each worker thread makes its own instances and keeps them). A
 //! fault is put on an instance a worker holds half-way through, so the calls routed to one
-//! instance are checked too.
+//! instance are checked too, and a step one instance refuses leaves the others as one thread
+//! would. (Four threads on a two-core machine spin against each other: slower, the same.)
 
 use aircraft::flight::{ActuatorEnergy, ElevonActuators};
 use vsdeha_harness::fmu_elevons::{FaultReport, FmuElevons};
@@ -42,6 +43,12 @@ fn fly(id: &str, threads: usize) -> (Vec<[f64; 4]>, [ActuatorEnergy; 4], FaultRe
         let hinge = [0, 1, 2, 3].map(|k| 800.0 * (3.0 * t + k as f64).cos());
         deflections.push(e.step(t, dt, &command, &hinge).expect("a step"));
     }
+    // a hinge moment no actuator takes on elevon 1 (a worker's): the step fails, naming it,
+    // and the other elevons have stepped as on one thread
+    let refused = e
+        .step(1.5, dt, &[0.0; 4], &[0.0, 1e12, 0.0, 0.0])
+        .expect_err("a hinge moment of 1e12 N·m");
+    assert!(refused.starts_with("elevon 1"), "{refused}");
     let energies = e.energies().expect("the energies");
     let report = e.fault_report(3).expect("elevon 3's faults");
     (deflections, energies, report)
