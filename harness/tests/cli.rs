@@ -2,32 +2,13 @@
 //! ends with exit code 2 and one line naming what was wrong, never a panic or a backtrace; the
 //! design tool writes what the README says it writes.
 
+mod common;
+
+use common::{repo, resources, vsdeha};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn resources() -> PathBuf {
-    repo().join("resources")
-}
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("vsdeha-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn vsdeha(args: &[&str]) -> Output {
-    // from the repository's root, as the README's commands run
-    Command::new(env!("CARGO_BIN_EXE_vsdeha"))
-        .current_dir(repo())
-        .args(args)
-        .env_remove("RUST_BACKTRACE")
-        .output()
-        .expect("vsdeha runs")
+    common::scratch("cli", name)
 }
 
 /// Exit code 2 and a message on standard error containing every one of `expected`, with no
@@ -488,4 +469,49 @@ fn mission_refuses_a_missing_file_and_an_unknown_manoeuvre_before_flying() {
         &["bad.toml", "line", "'loop' is not in", "roll-360"],
     );
     assert!(!d.join("summary.json").exists());
+}
+
+#[test]
+fn sweep_and_mission_refuse_a_missing_plan_bad_engines_and_thread_counts() {
+    refused(&["sweep"], &["--plan"]);
+    refused(
+        &["sweep", "--plan", "no/such/plan.toml"],
+        &["no/such/plan.toml"],
+    );
+    refused(
+        &[
+            "sweep",
+            "--plan",
+            "resources/sweeps/short.toml",
+            "--workers",
+            "2",
+        ],
+        &["--engine dask"],
+    );
+    refused(
+        &[
+            "sweep",
+            "--plan",
+            "resources/sweeps/short.toml",
+            "--engine",
+            "dask",
+            "--workers",
+            "2",
+            "--scheduler",
+            "tcp://localhost:8786",
+        ],
+        &["--workers", "--scheduler"],
+    );
+    refused(
+        &[
+            "sweep",
+            "--plan",
+            "resources/sweeps/short.toml",
+            "--engine",
+            "ray",
+        ],
+        &["ray"],
+    );
+    refused(&["mission", "--elevon-threads", "0"], &["--elevon-threads"]);
+    refused(&["mission", "--elevon-threads", "5"], &["--elevon-threads"]);
 }

@@ -5,18 +5,13 @@
 //! draw of the gusts moves the motion energy); a plan the FMUs cannot fly is refused before
 //! anything is flown, naming the line.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+use common::{resources, vsdeha};
+use std::path::{Path, PathBuf};
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("vsdeha-sweep-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch("sweep", name)
 }
 
 /// An FMU packaged with the library `.ci/run` builds beside this program (no nested cargo).
@@ -32,17 +27,7 @@ fn packaged(id: &str, dir: &Path) -> PathBuf {
         "{}: build it first: cargo build --release -p vsdeha-fmu --lib",
         lib.display()
     );
-    vsdeha_harness::package::package(id, &repo().join("resources"), dir, Some(&lib))
-        .expect("packaging")
-}
-
-fn vsdeha(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_vsdeha"))
-        .current_dir(repo())
-        .args(args)
-        .env_remove("RUST_BACKTRACE")
-        .output()
-        .expect("vsdeha runs")
+    vsdeha_harness::package::package(id, &resources(), dir, Some(&lib)).expect("packaging")
 }
 
 fn plan(dir: &Path, actuators: &str) -> PathBuf {

@@ -1,0 +1,31 @@
+//! What the `vsdeha` command's tests share: the repository, a scratch folder, and the program
+//! run from the repository's root as the README's commands run it.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+pub fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+pub fn resources() -> PathBuf {
+    repo().join("resources")
+}
+
+/// An empty folder of this test process's own, `<what>-<name>` under the temporary directory.
+pub fn scratch(what: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("vsdeha-{what}-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The program with `args`, from the repository's root, no backtrace asked for.
+pub fn vsdeha(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_vsdeha"))
+        .current_dir(repo())
+        .args(args)
+        .env_remove("RUST_BACKTRACE")
+        .output()
+        .expect("vsdeha runs")
+}
