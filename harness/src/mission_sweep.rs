@@ -86,6 +86,11 @@ pub struct PlanActuator {
     pub parameters: BTreeMap<Spanned<String>, Vec<f64>>,
     #[serde(default)]
     pub variants: Vec<Spanned<BTreeMap<String, f64>>>,
+    /// give each case's SHA the piston the §5.2 rule sizes for its supply pressure
+    /// (`resources/sizing/elevon.toml`), as the roll-turn sweep does: a designer at 35 MPa
+    /// would not keep the 21 MPa piston
+    #[serde(default)]
+    pub piston_sized_for_supply: bool,
 }
 
 /// One case of the grid, as a worker runs it.
@@ -231,9 +236,29 @@ pub fn expand(plan: &Path, resources: &Path, out: &Path) -> Result<Cases, String
                 .map(|v| v.get_ref().iter().map(|(n, v)| (n.clone(), *v)).collect())
                 .collect()
         };
+        let duty = a
+            .piston_sized_for_supply
+            .then(|| crate::sizing::ElevonDuty::load(&resources.join("sizing/elevon.toml")))
+            .transpose()
+            .map_err(|e| e.to_string())?;
         for variant in &together {
             for grid in combinations(&a.parameters) {
-                let parameters: Vec<(String, f64)> = variant.iter().cloned().chain(grid).collect();
+                let mut parameters: Vec<(String, f64)> =
+                    variant.iter().cloned().chain(grid).collect();
+                if let Some(duty) = &duty {
+                    let named = |n: &str| parameters.iter().find(|(p, _)| p == n).map(|(_, v)| *v);
+                    if named("piston_area").is_some() {
+                        return Err(format!(
+                            "{origin}: line {at}: actuator '{name}': piston_sized_for_supply sizes piston_area: give one or the other"
+                        ));
+                    }
+                    let supply = named("supply_pressure").ok_or_else(|| {
+                        format!(
+                            "{origin}: line {at}: actuator '{name}': piston_sized_for_supply needs supply_pressure in its parameters or variants"
+                        )
+                    })?;
+                    parameters.push(("piston_area".into(), duty.sha_piston_area_m2(supply)));
+                }
                 check(&parameters, at)?;
                 variants.push((spec.clone(), parameters));
             }

@@ -138,3 +138,54 @@ fn a_plan_the_fmus_cannot_fly_is_refused_naming_the_line() {
         &["line 6", "parameter 'null_leakage' = 1", "refused"],
     );
 }
+
+#[test]
+fn piston_sized_for_supply_gives_each_case_the_section_5_2_piston() {
+    let dir = scratch("piston");
+    let sha = packaged("sha", &dir);
+    let name = sha.to_str().unwrap();
+    let plan = plan(
+        &dir,
+        &format!(
+            "[[actuator]]\nname = {name:?}\nparameters = {{ supply_pressure = [2.1e7, 3.5e7] }}\npiston_sized_for_supply = true\n"
+        ),
+    );
+    let cases = vsdeha_harness::mission_sweep::expand(&plan, &resources(), &dir.join("out"))
+        .expect("the plan");
+    let duty =
+        vsdeha_harness::sizing::ElevonDuty::load(&resources().join("sizing/elevon.toml")).unwrap();
+    // two supplies × two draws
+    assert_eq!(cases.cases.len(), 4);
+    for c in &cases.cases {
+        let p = |n: &str| c.parameters.iter().find(|(k, _)| k == n).unwrap().1;
+        assert_eq!(
+            p("piston_area"),
+            duty.sha_piston_area_m2(p("supply_pressure"))
+        );
+    }
+    // 35 MPa: a smaller piston than at 21 MPa, the same force
+    let area = |k: usize| {
+        cases.cases[k]
+            .parameters
+            .iter()
+            .find(|(n, _)| n == "piston_area")
+            .unwrap()
+            .1
+    };
+    assert!(area(2) < area(0));
+    let err = |actuator: String| {
+        let plan = self::plan(&dir, &actuator);
+        vsdeha_harness::mission_sweep::expand(&plan, &resources(), &dir.join("out")).unwrap_err()
+    };
+    let e = err(format!(
+        "[[actuator]]\nname = {name:?}\nparameters = {{ null_leakage = [1e-6] }}\npiston_sized_for_supply = true\n"
+    ));
+    assert!(
+        e.contains("line 5") && e.contains("needs supply_pressure"),
+        "{e}"
+    );
+    let e = err(format!(
+        "[[actuator]]\nname = {name:?}\nparameters = {{ supply_pressure = [2.1e7], piston_area = [1e-3] }}\npiston_sized_for_supply = true\n"
+    ));
+    assert!(e.contains("give one or the other"), "{e}");
+}
