@@ -20,7 +20,7 @@ pub mod standby;
 pub mod sweep;
 pub mod timing;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The repository's resources directory, found from the working directory or the source tree.
 pub fn default_resources() -> PathBuf {
@@ -42,4 +42,9 @@ pub fn default_resources() -> PathBuf {
 /// The threads this machine runs at once (1 where it cannot tell).
 pub fn cores() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// Writes `text` to `path`; an error names the file.
+pub fn write_file(path: &Path, text: &str) -> Result<(), String> {
+    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
 }

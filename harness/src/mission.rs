@@ -497,10 +497,7 @@ pub fn run(resources: &Path, a: MissionArgs) -> Result<Vec<Run>, String> {
         "machine": machine(),
         "runs": runs,
     });
-    let write = |name: &str, text: String| {
-        let path = a.out.join(name);
-        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
-    };
+    let write = |name: &str, text: String| crate::write_file(&a.out.join(name), &text);
     write(
         "summary.json",
         serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,

@@ -524,11 +524,10 @@ pub fn run(resources: &Path, a: SweepArgs) -> Result<Vec<Row>, String> {
     let (resources, out, plan) = (absolute(resources)?, absolute(&a.out)?, absolute(&a.plan)?);
     let cases = expand(&plan, &resources, &out)?;
     let cases_file = out.join("cases.json");
-    std::fs::write(
+    crate::write_file(
         &cases_file,
-        serde_json::to_string_pretty(&cases).map_err(|e| e.to_string())?,
-    )
-    .map_err(|e| format!("{}: {e}", cases_file.display()))?;
+        &serde_json::to_string_pretty(&cases).map_err(|e| e.to_string())?,
+    )?;
     let n = cases.cases.len();
     eprintln!(
         "sweep: {n} case{} ({}), on {}",
@@ -564,10 +563,7 @@ pub fn run(resources: &Path, a: SweepArgs) -> Result<Vec<Row>, String> {
         Engine::Dask => on_dask(&a, &cases, &cases_file, &repository(&resources))?,
     };
     let wall = started.elapsed().as_secs_f64();
-    let write = |name: &str, text: String| {
-        let path = out.join(name);
-        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
-    };
+    let write = |name: &str, text: String| crate::write_file(&out.join(name), &text);
     write("results.csv", csv(&rows))?;
     write(
         "results.json",
@@ -684,8 +680,7 @@ fn chart(out: &Path, rows: &[Row]) -> Result<(), String> {
         .zip(&labels)
         .map(|(v, l)| format!("{l} {v}"))
         .collect();
-    std::fs::write(out.join("variants.txt"), key.join("\n") + "\n")
-        .map_err(|e| format!("{}: {e}", out.display()))?;
+    crate::write_file(&out.join("variants.txt"), &(key.join("\n") + "\n"))?;
     bar_chart(
         &out.join("energy"),
         "the four elevons' energy at the engine shaft, each variant (variants.txt)",

@@ -30,20 +30,26 @@ pub fn default_library() -> Result<PathBuf, String> {
     BUILT.get_or_init(build_default_library).clone()
 }
 
-fn build_default_library() -> Result<PathBuf, String> {
-    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let dir = exe.parent().ok_or("executable has no directory")?;
-    // test executables live one level down, in target/<profile>/deps
+/// Where cargo puts the FMU's cdylib for the program `exe`: its profile directory (a test
+/// executable lives one level down, in target/<profile>/deps).
+pub fn library_beside(exe: &Path) -> PathBuf {
+    let dir = exe.parent().unwrap_or(Path::new("."));
     let dir = if dir.file_name().is_some_and(|n| n == "deps") {
         dir.parent().unwrap_or(dir)
     } else {
         dir
     };
-    let lib = dir.join(format!(
+    dir.join(format!(
         "{}vsdeha{}",
         std::env::consts::DLL_PREFIX,
         std::env::consts::DLL_SUFFIX
-    ));
+    ))
+}
+
+fn build_default_library() -> Result<PathBuf, String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let lib = library_beside(&exe);
+    let dir = lib.parent().ok_or("executable has no directory")?;
     let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("..")
         .join("Cargo.toml");

@@ -16,12 +16,7 @@ fn scratch(name: &str) -> PathBuf {
 
 /// An FMU packaged with the library `.ci/run` builds beside this program (no nested cargo).
 fn packaged(id: &str, dir: &Path) -> PathBuf {
-    let exe = PathBuf::from(env!("CARGO_BIN_EXE_vsdeha"));
-    let lib = exe.with_file_name(format!(
-        "{}vsdeha{}",
-        std::env::consts::DLL_PREFIX,
-        std::env::consts::DLL_SUFFIX
-    ));
+    let lib = vsdeha_harness::package::library_beside(Path::new(env!("CARGO_BIN_EXE_vsdeha")));
     assert!(
         lib.is_file(),
         "{}: build it first: cargo build --release -p vsdeha-fmu --lib",

@@ -114,13 +114,7 @@ pub fn rel(a: f64, b: f64) -> f64 {
 /// for tests).
 pub fn fmu_library() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable");
-    let deps = exe.parent().expect("deps dir");
-    let profile_dir = deps.parent().expect("profile dir");
-    let lib = profile_dir.join(format!(
-        "{}vsdeha{}",
-        std::env::consts::DLL_PREFIX,
-        std::env::consts::DLL_SUFFIX
-    ));
+    let lib = vsdeha_harness::package::library_beside(&exe);
     assert!(
         lib.is_file(),
         "{} missing: run `bash .ci/run` (it builds the FMU library first)",

@@ -620,7 +620,7 @@ fn print_table(results: &[ActuatorResponse]) {
 
 fn write_json(path: &Path, v: &impl Serialize) -> Result<(), String> {
     let text = serde_json::to_string_pretty(v).map_err(|e| e.to_string())?;
-    std::fs::write(path, text + "\n").map_err(|e| format!("{}: {e}", path.display()))
+    crate::write_file(path, &(text + "\n"))
 }
 
 fn plot_steps(out: &Path, r: &ActuatorResponse) {
