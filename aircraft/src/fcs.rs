@@ -6,7 +6,7 @@
 use crate::data::AircraftData;
 use crate::simulation::{Aircraft, Observation};
 pub use crate::surfaces::allocate;
-use crate::surfaces::Surfaces;
+use crate::surfaces::{Surface, Surfaces};
 use crate::trim::Trim;
 use nalgebra::Vector3;
 
@@ -51,6 +51,8 @@ pub struct FlightControl {
     q_integral: f64,
     beta_integral: f64,
     airspeed: f64,
+    /// each surface's travel, rad, in the order of [`Surface::ALL`]: no command goes past it
+    travel: [(f64, f64); 8],
 }
 
 /// Short-period and roll derivatives at the trim point, by finite differences of the model.
@@ -136,6 +138,10 @@ impl FlightControl {
             q_integral: 0.0,
             beta_integral: 0.0,
             airspeed: t.airspeed_m_s,
+            travel: Surface::ALL.map(|s| {
+                let d = data.surface(s);
+                (d.min_deg.to_radians(), d.max_deg.to_radians())
+            }),
         }
     }
 
@@ -175,6 +181,11 @@ impl FlightControl {
             - self.k_beta * obs.condition.beta_rad
             - self.k_beta_integral * self.beta_integral;
         let canard = canard_command(sym - self.trim_surface, self.canard_ratio);
-        allocate(sym, anti, rudder, canard)
+        let mut commands = allocate(sym, anti, rudder, canard);
+        // no surface commanded past its travel
+        for (s, (lo, hi)) in Surface::ALL.into_iter().zip(self.travel) {
+            commands.set(s, commands.get(s).clamp(lo, hi));
+        }
+        commands
     }
 }

@@ -99,8 +99,6 @@ pub struct Flight {
     others: [IdealActuator; 4],
     pub deflections: Surfaces,
     turbulence: Option<Dryden>,
-    /// each surface's travel, rad, in the order of [`Surface::ALL`]
-    travel: [(f64, f64); 8],
 }
 
 /// The surfaces the harness never replaces: canards and rudder keep the ideal actuator.
@@ -123,10 +121,6 @@ impl Flight {
         let thrust = t.throttle * data.engine.max_thrust_n;
         let aircraft = Aircraft::new(data, t.state, thrust);
         let turbulence = scenario.turbulence.map(Dryden::new);
-        let travel = Surface::ALL.map(|s| {
-            let d = aircraft.data.surface(s);
-            (d.min_deg.to_radians(), d.max_deg.to_radians())
-        });
         Ok(Flight {
             aircraft,
             fcs,
@@ -135,7 +129,6 @@ impl Flight {
             others,
             deflections: t.surfaces,
             turbulence,
-            travel,
         })
     }
 
@@ -194,13 +187,9 @@ impl Flight {
             let t = k as f64 * dt;
             let obs = self.aircraft.observe(&self.deflections);
             let pilot = self.pilot(t, &obs);
-            let mut commands =
-                self.fcs
-                    .step(dt, &pilot, &obs, &self.aircraft.state.rate_body_rad_s);
-            // the flight control commands no surface past its travel
-            for (s, (lo, hi)) in Surface::ALL.into_iter().zip(self.travel) {
-                commands.set(s, commands.get(s).clamp(lo, hi));
-            }
+            let commands = self
+                .fcs
+                .step(dt, &pilot, &obs, &self.aircraft.state.rate_body_rad_s);
             let hinge = self.aircraft.hinge_moments(&self.deflections);
             if k % every == 0 {
                 let elevon_energy = elevons.energies()?;

@@ -57,8 +57,9 @@ pub struct Pilot {
 
 impl Pilot {
     /// The stick is flown from `roll_rate_deg_s` or from `bank_deg` with `bank_gain_per_s`,
-    /// never both; on a mistake, the key to name and what is wrong with it.
-    pub fn check(&self) -> Result<(), (&'static str, String)> {
+    /// never both; on a mistake, the key to name (None: the `[pilot]` table as a whole) and
+    /// what is wrong with it.
+    pub fn check(&self) -> Result<(), (Option<&'static str>, String)> {
         match (
             self.roll_rate_deg_s.is_empty(),
             self.bank_deg.is_empty(),
@@ -72,19 +73,19 @@ impl Pilot {
                     "bank_deg"
                 };
                 Err((
-                    key,
+                    Some(key),
                     format!(
                         "field 'pilot.{key}' is not read when the stick is flown from pilot.roll_rate_deg_s: give one or the other"
                     ),
                 ))
             }
             (true, true, _) => Err((
-                "[pilot]",
+                None,
                 "[pilot] needs roll_rate_deg_s (the stick) or bank_deg with bank_gain_per_s"
                     .to_string(),
             )),
             (true, false, None) => Err((
-                "bank_deg",
+                Some("bank_deg"),
                 "field 'pilot.bank_deg' needs pilot.bank_gain_per_s".to_string(),
             )),
         }
@@ -172,10 +173,9 @@ impl RollTurn {
                 .map_or(0, |i| i + 1)
         };
         if let Err((key, message)) = s.pilot.check() {
-            return Err(if key == "[pilot]" {
-                format!("{}: {message}", path.display())
-            } else {
-                format!("{}: line {}: {message}", path.display(), line_of(key))
+            return Err(match key {
+                None => format!("{}: {message}", path.display()),
+                Some(key) => format!("{}: line {}: {message}", path.display(), line_of(key)),
             });
         }
         let mut end = 0.0;

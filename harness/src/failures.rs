@@ -391,7 +391,8 @@ fn charts(dir: &Path, case: &Case, surface: Surface, rows: &[Sample]) -> Result<
     )
 }
 
-fn opt(v: Option<f64>, digits: usize) -> String {
+/// A figure to `digits` decimals, "—" for none.
+pub(crate) fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or("—".to_string(), |v| format!("{v:.digits$}"))
 }
 

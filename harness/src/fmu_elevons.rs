@@ -329,7 +329,11 @@ struct Worker {
 }
 
 impl Worker {
-    fn spawn(import: Arc<Fmi2Import>, setup: Setup, starts: Vec<(usize, Start)>) -> Worker {
+    fn spawn(
+        import: Arc<Fmi2Import>,
+        setup: Setup,
+        starts: Vec<(usize, Start)>,
+    ) -> Result<Worker, String> {
         let (jobs, job_rx) = mpsc::channel::<Job>();
         let (reply_tx, replies) = mpsc::channel::<Reply>();
         let thread = std::thread::Builder::new()
@@ -363,25 +367,13 @@ impl Worker {
                 // the instances go before the import they were made from
                 drop(lanes);
             });
-        match thread {
-            Ok(thread) => Worker {
+        thread
+            .map(|thread| Worker {
                 jobs: Some(jobs),
                 replies,
                 thread: Some(thread),
-            },
-            Err(e) => {
-                // no thread: the opening reply says why, the jobs find the channel closed
-                let (tx, replies) = mpsc::channel::<Reply>();
-                let _ = tx.send(Box::new(Err::<(), String>(format!(
-                    "starting an elevon worker thread: {e}"
-                ))));
-                Worker {
-                    jobs: None,
-                    replies,
-                    thread: None,
-                }
-            }
-        }
+            })
+            .map_err(|e| format!("starting an elevon worker thread: {e}"))
     }
 
     fn submit(&self, job: Job) -> Result<(), String> {
@@ -420,8 +412,8 @@ pub struct FmuElevons {
     workers: Vec<Worker>,
     // the instances borrow the import's unpacked files: it is dropped after them
     _import: Arc<Fmi2Import>,
-    /// instance k is in group k mod groups: group 0 on this thread, group g on worker g − 1
-    groups: usize,
+    /// how many instances: instance k is in group k mod (workers + 1), group 0 on this thread,
+    /// group g on worker g − 1
     instances: usize,
     time_s: f64,
     /// the engine-shaft parameters, where the FMU has them
@@ -593,7 +585,7 @@ impl FmuElevons {
         // the workers make their instances while this thread makes its own
         let workers: Vec<Worker> = (1..groups)
             .map(|g| Worker::spawn(Arc::clone(&import), setup.clone(), group(g)))
-            .collect();
+            .collect::<Result<_, _>>()?;
         let local: Result<Vec<Lane>, String> = group(0)
             .iter()
             .map(|(k, s)| Lane::open(&import, &setup, *k, s))
@@ -608,7 +600,6 @@ impl FmuElevons {
             local,
             workers,
             _import: import,
-            groups,
             instances: starts.len(),
             time_s: 0.0,
             boundary_parameters: None,
@@ -685,7 +676,7 @@ impl FmuElevons {
         if k >= self.instances {
             return Err(format!("no elevon {k}"));
         }
-        match (k % self.groups).checked_sub(1) {
+        match (k % (self.workers.len() + 1)).checked_sub(1) {
             None => {
                 let lane = self
                     .local

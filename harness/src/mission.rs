@@ -7,6 +7,7 @@
 //! elevons' engine-shaft energy against time for every actuator.
 
 use crate::actuator_run::ActuatorSpec;
+use crate::failures::opt;
 use crate::fmu_elevons::FmuElevons;
 use crate::plots::{line_chart, Series};
 use crate::standby::{self, AtBoundaries, StandbyMotion};
@@ -121,23 +122,34 @@ fn header() -> String {
 }
 
 /// Flies `mission` with `spec` on the four elevons (stepped on `elevon_threads` threads),
-/// writing its timeseries into `out/<actuator>/`.
+/// writing its timeseries into `<timeseries>/<actuator>/` where one is given.
 pub fn fly(
     spec: &ActuatorSpec,
     mission: &Mission,
     data: &AircraftData,
-    out: &Path,
+    timeseries: Option<&Path>,
     elevon_threads: usize,
     bar: &ProgressBar,
 ) -> Result<Run, String> {
     let started = std::time::Instant::now();
-    let dir = out.join(spec.name());
-    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let path = dir.join("timeseries.csv");
-    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut csv = std::io::BufWriter::new(file);
-    let io = |e: std::io::Error| format!("{}: {e}", path.display());
-    writeln!(csv, "{}", header()).map_err(io)?;
+    let path = timeseries.map(|out| out.join(spec.name()).join("timeseries.csv"));
+    let io = |e: std::io::Error| {
+        let shown = path.as_deref().map(|p| p.display().to_string());
+        format!("{}: {e}", shown.unwrap_or_default())
+    };
+    let mut csv = match &path {
+        Some(path) => {
+            if let Some(dir) = path.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            }
+            let file =
+                std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let mut csv = std::io::BufWriter::new(file);
+            writeln!(csv, "{}", header()).map_err(io)?;
+            Some(csv)
+        }
+        None => None,
+    };
     let first = Flight::new(data.clone(), mission.scenarios[0].clone())?;
     let dt = mission.file.step_s;
     let mut elevons = FmuElevons::at_trim(
@@ -151,7 +163,7 @@ pub fn fly(
     let (mut times, mut series): (Vec<f64>, Vec<Cumulative>) = (vec![], vec![]);
     let mut segments = Vec::new();
     let (mut t0, mut error) = (0.0, None);
-    let mut last = (0.0, cumulative(&elevons.energies()?));
+    let mut before = elevons.energies()?;
     let mut flight = Some(first);
     for (k, (seg, scenario)) in mission
         .file
@@ -164,11 +176,16 @@ pub fn fly(
             Some(f) => f,
             None => Flight::new(data.clone(), scenario.clone())?,
         };
-        let before = elevons.energies()?;
         let first_sample = times.len();
         let mut write_error = None;
         let result = f.run(&mut elevons, |s| {
             let t = t0 + s.t;
+            times.push(t);
+            series.push(cumulative(&s.elevon_energy));
+            bar.inc(1);
+            let Some(csv) = csv.as_mut() else {
+                return;
+            };
             let mut row = format!(
                 "{t},{k},{},{},{},{}",
                 s.obs.altitude_m,
@@ -193,9 +210,6 @@ pub fn fly(
             if let Err(e) = writeln!(csv, "{row}") {
                 write_error.get_or_insert(e);
             }
-            times.push(t);
-            series.push(cumulative(&s.elevon_energy));
-            bar.inc(1);
         });
         if let Some(e) = write_error {
             return Err(io(e));
@@ -208,7 +222,6 @@ pub fn fly(
             series[first_sample..].to_vec(),
         );
         seg_e.push(cumulative(&after));
-        last = (end, cumulative(&after));
         let mut surfaces = BTreeMap::new();
         for (i, s) in Surface::ELEVONS.iter().enumerate() {
             let d = |a: Option<f64>, b: Option<f64>| a.zip(b).map(|(a, b)| b - a);
@@ -241,23 +254,25 @@ pub fn fly(
             manoeuvre: seg.manoeuvre.clone(),
             mach: seg.mach,
             altitude_m: seg.altitude_m,
-            turbulence: seg.turbulence.map_or("calm".to_string(), |t| {
-                format!("{:?}", t.intensity).to_lowercase()
-            }),
+            turbulence: turbulence_label(seg.turbulence),
             t_start_s: t0,
             duration_s: scenario.duration_s,
             completed: result.is_ok(),
             surfaces,
         });
         t0 = end;
+        before = after;
         if let Err(e) = result {
             error = Some(format!("segment '{}': {e}", seg.name));
             break;
         }
     }
-    csv.flush().map_err(io)?;
-    times.push(last.0);
-    series.push(last.1);
+    if let Some(csv) = csv.as_mut() {
+        csv.flush().map_err(io)?;
+    }
+    // the mission's end
+    times.push(t0);
+    series.push(cumulative(&before));
     // standby where the surfaces hold in calm air; everything else is motion
     let windows: Vec<(String, f64, f64)> = segments
         .iter()
@@ -358,9 +373,16 @@ impl Totals {
     }
 }
 
+/// "calm" or the Dryden intensity, in lower case.
+fn turbulence_label(t: Option<aircraft::turbulence::TurbulenceConfig>) -> String {
+    t.map_or("calm".to_string(), |t| {
+        format!("{:?}", t.intensity).to_lowercase()
+    })
+}
+
 /// Joules as kJ to a tenth, "—" for none.
 pub(crate) fn kj(v: Option<f64>) -> String {
-    v.map_or("—".to_string(), |v| format!("{:.1}", v / 1e3))
+    opt(v.map(|v| v / 1e3), 1)
 }
 
 fn markdown(runs: &[Run], mission: &Mission) -> String {
@@ -393,11 +415,10 @@ fn markdown(runs: &[Run], mission: &Mission) -> String {
             kj(t.energy_engine_shaft_j),
             kj(t.energy_electrical_j),
             kj(t.energy_hydraulic_input_j),
-            t.standby_engine_shaft_w
-                .map_or("—".to_string(), |w| format!("{w:.0}")),
+            opt(t.standby_engine_shaft_w, 0),
             kj(t.motion_engine_shaft_j),
             kj(t.heat_j),
-            t.peak_power_w.map_or("—".to_string(), |w| format!("{w:.0}")),
+            opt(t.peak_power_w, 0),
             r.wall_clock_s,
             r.real_time_factor
         );
@@ -417,9 +438,7 @@ fn markdown(runs: &[Run], mission: &Mission) -> String {
             seg.manoeuvre,
             seg.mach,
             seg.altitude_m,
-            seg.turbulence
-                .map_or("calm".to_string(), |t| format!("{:?}", t.intensity)
-                    .to_lowercase()),
+            turbulence_label(seg.turbulence),
             mission.scenarios[k].duration_s
         );
         for r in runs {
@@ -479,7 +498,8 @@ pub fn run(resources: &Path, a: MissionArgs) -> Result<Vec<Run>, String> {
     let started = std::time::Instant::now();
     let threads = a.elevon_threads as usize;
     let fly_one = |s: &ActuatorSpec| {
-        fly(s, &mission, &data, &a.out, threads, &bar).map_err(|e| format!("{}: {e}", s.name()))
+        fly(s, &mission, &data, Some(&a.out), threads, &bar)
+            .map_err(|e| format!("{}: {e}", s.name()))
     };
     let runs: Vec<Run> = if threads > 1 {
         specs.iter().map(fly_one).collect::<Result<_, _>>()?

@@ -159,8 +159,7 @@ pub fn expand(plan: &Path, resources: &Path, out: &Path) -> Result<Cases, String
     let text = std::fs::read_to_string(plan).map_err(|e| format!("{}: {e}", plan.display()))?;
     let origin = plan.display().to_string();
     let file: PlanFile = aircraft::toml_file::parse(&text, &origin)?;
-    let line =
-        |span: std::ops::Range<usize>| text[..span.start.min(text.len())].matches('\n').count() + 1;
+    let line = |span: std::ops::Range<usize>| aircraft::toml_file::line(&text, span.start);
     if file.missions.is_empty() || file.actuators.is_empty() {
         return Err(format!(
             "{origin}: a plan needs at least one mission and one [[actuator]]"
@@ -211,6 +210,7 @@ pub fn expand(plan: &Path, resources: &Path, out: &Path) -> Result<Cases, String
                 check(&[(parameter.get_ref().clone(), v)], at)?;
             }
         }
+        let mut together: Vec<Vec<(String, f64)>> = Vec::new();
         for v in &a.variants {
             let at = line(v.span());
             if let Some(p) = a
@@ -224,18 +224,14 @@ pub fn expand(plan: &Path, resources: &Path, out: &Path) -> Result<Cases, String
                     line(p.span())
                 ));
             }
-            let together: Vec<(String, f64)> =
+            let parameters: Vec<(String, f64)> =
                 v.get_ref().iter().map(|(n, v)| (n.clone(), *v)).collect();
-            check(&together, at)?;
+            check(&parameters, at)?;
+            together.push(parameters);
         }
-        let together: Vec<Vec<(String, f64)>> = if a.variants.is_empty() {
-            vec![vec![]]
-        } else {
-            a.variants
-                .iter()
-                .map(|v| v.get_ref().iter().map(|(n, v)| (n.clone(), *v)).collect())
-                .collect()
-        };
+        if together.is_empty() {
+            together.push(vec![]);
+        }
         let duty = a
             .piston_sized_for_supply
             .then(|| crate::sizing::ElevonDuty::load(&resources.join("sizing/elevon.toml")))
@@ -308,14 +304,15 @@ pub fn run_case(cases: &Cases, index: usize) -> Result<Row, String> {
         path: case.fmu.clone(),
         parameters: case.parameters.clone(),
     };
-    let run: Run = fly(&spec, &mission, &data, &case.out, 1, &ProgressBar::hidden())?;
-    if !cases.keep_timeseries {
-        let _ = std::fs::remove_dir_all(&case.out);
-        // the last case out leaves no empty folder behind
-        if let Some(parent) = case.out.parent() {
-            let _ = std::fs::remove_dir(parent);
-        }
-    }
+    let timeseries = cases.keep_timeseries.then_some(case.out.as_path());
+    let run: Run = fly(
+        &spec,
+        &mission,
+        &data,
+        timeseries,
+        1,
+        &ProgressBar::hidden(),
+    )?;
     Ok(Row {
         case: case.index,
         mission: case.mission.clone(),
@@ -630,8 +627,7 @@ fn markdown(rows: &[Row]) -> String {
             r.seed_offset,
             variant(r),
             kj(t.energy_engine_shaft_j.or(t.energy_electrical_j)),
-            t.standby_engine_shaft_w
-                .map_or("—".to_string(), |w| format!("{w:.0}")),
+            crate::failures::opt(t.standby_engine_shaft_w, 0),
             kj(t.motion_engine_shaft_j),
             if r.completed { "yes" } else { "no" }
         );
