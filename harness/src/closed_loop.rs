@@ -5,7 +5,7 @@
 //! turbulence tracking ADMIRE's actuator's flight through the same gusts.
 
 use crate::actuator_run::{resolve_all, run_one, ActuatorSpec};
-use crate::response::requirement::Requirement;
+use crate::response::requirement::{FlightCondition, Requirement};
 use crate::response::Check;
 use aircraft::flight::Sample;
 use aircraft::scenario::RollTurn;
@@ -14,7 +14,7 @@ use aircraft::{AircraftData, Surface};
 use clap::Args;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 #[derive(Args)]
@@ -57,7 +57,7 @@ pub fn residual_amplitude(t: &[f64], x: &[f64]) -> f64 {
 /// The residual oscillation of a calm flight over its samples from `from_s` on: normal
 /// acceleration at the centre of gravity (g), pitch attitude and bank (rad), and the LOE's
 /// command and its RMS deflection error (rad).
-#[derive(Debug, Clone, Copy, Default, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Residual {
     pub normal_acceleration_g: f64,
     pub pitch_attitude_rad: f64,
@@ -151,11 +151,21 @@ pub fn normal_acceleration_per_rad(data: &AircraftData, mach: f64, altitude_m: f
     per_rad / (data.mass.mass_kg * aircraft::G)
 }
 
+/// The calm flight at another trim of the requirement's `also_at`.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct CalmAt {
+    pub condition: FlightCondition,
+    pub residual: Residual,
+}
+
 /// One actuator's closed-loop figures.
 #[derive(Debug, Clone, Serialize)]
 pub struct ClosedLoopResult {
     pub actuator: String,
+    /// at the calm scenario's trim
     pub calm: Residual,
+    /// at each of the requirement's other trims
+    pub calm_elsewhere: Vec<CalmAt>,
     /// per intensity
     pub turbulence: Vec<(Intensity, Tracking)>,
     /// the calm flight's mean engine-shaft power on the LOE (the actuator's own electrical
@@ -178,40 +188,48 @@ fn upper(line: String, bound: f64, v: f64, scale: f64, unit: &str, digits: usize
     }
 }
 
-/// The checks of one actuator's figures against the requirement's lines.
+/// "Mach 0.7, 4000 m".
+pub fn condition_name(c: FlightCondition) -> String {
+    format!("Mach {}, {} m", c.mach, c.altitude_m)
+}
+
+/// The checks of one actuator's figures against the requirement's lines: the calm flight at
+/// each trim (`calm`, the scenario's first), then each turbulence.
 pub fn checks(
     req: &Requirement,
-    calm: &Residual,
+    calm: &[CalmAt],
     turbulence: &[(Intensity, Tracking)],
 ) -> Vec<Check> {
     let r = &req.residual_oscillation;
     let mils = 1e3;
-    let mut c = vec![
-        upper(
-            "calm level flight: normal acceleration".into(),
+    let mut c = Vec::new();
+    for at in calm {
+        let (w, name) = (&at.residual, condition_name(at.condition));
+        c.push(upper(
+            format!("calm level flight at {name}: normal acceleration"),
             r.normal_acceleration_max_g,
-            calm.normal_acceleration_g,
+            w.normal_acceleration_g,
             1.0,
             "g",
             3,
-        ),
-        upper(
-            "calm level flight: pitch attitude".into(),
+        ));
+        c.push(upper(
+            format!("calm level flight at {name}: pitch attitude"),
             r.pitch_attitude_max_rad,
-            calm.pitch_attitude_rad,
+            w.pitch_attitude_rad,
             mils,
             "mil",
             2,
-        ),
-        upper(
-            "calm level flight: bank".into(),
+        ));
+        c.push(upper(
+            format!("calm level flight at {name}: bank"),
             r.bank_max_rad,
-            calm.bank_rad,
+            w.bank_rad,
             mils,
             "mil",
             2,
-        ),
-    ];
+        ));
+    }
     let t = &req.turbulence_tracking;
     for (intensity, k) in turbulence {
         let name = format!("{intensity:?}").to_lowercase();
@@ -246,14 +264,18 @@ pub fn checks(
 /// The worst of the lines, each figure over its bound.
 pub fn worst_ratio(
     req: &Requirement,
-    calm: &Residual,
+    calm: &[CalmAt],
     turbulence: &[(Intensity, Tracking)],
 ) -> f64 {
     let r = &req.residual_oscillation;
     let t = &req.turbulence_tracking;
-    let mut worst = (calm.normal_acceleration_g / r.normal_acceleration_max_g)
-        .max(calm.pitch_attitude_rad / r.pitch_attitude_max_rad)
-        .max(calm.bank_rad / r.bank_max_rad);
+    let mut worst: f64 = 0.0;
+    for w in calm.iter().map(|at| &at.residual) {
+        worst = worst
+            .max(w.normal_acceleration_g / r.normal_acceleration_max_g)
+            .max(w.pitch_attitude_rad / r.pitch_attitude_max_rad)
+            .max(w.bank_rad / r.bank_max_rad);
+    }
     for (_, k) in turbulence {
         worst = worst
             .max(k.normal_acceleration_rms_g / t.normal_acceleration_rms_max_g)
@@ -292,7 +314,17 @@ pub fn scenarios(
     Ok((calm, turbulent))
 }
 
-/// Flies one actuator through the calm flight and the turbulent ones; `ideal` are ADMIRE's
+/// The calm flight trimmed at `c` instead.
+pub fn calm_at(calm: &RollTurn, c: FlightCondition) -> RollTurn {
+    let mut s = calm.clone();
+    s.mach = c.mach;
+    s.altitude_m = c.altitude_m;
+    s.description = format!("{}, trimmed level flight in calm air", condition_name(c));
+    s
+}
+
+/// Flies one actuator through the calm flight (at every trim of the requirement) and the
+/// turbulent ones; `ideal` are ADMIRE's
 /// actuator's turbulent flights (the same gusts).
 pub fn fly(
     spec: &ActuatorSpec,
@@ -307,6 +339,21 @@ pub fn fly(
     let settle = req.residual_oscillation.settle_s;
     let calm_fig = residual(&calm_rows, settle);
     let power = mean_loe_power(&calm_rows, settle);
+    let mut calm_all = vec![CalmAt {
+        condition: FlightCondition {
+            mach: calm.mach,
+            altitude_m: calm.altitude_m,
+        },
+        residual: calm_fig,
+    }];
+    for &condition in &req.residual_oscillation.also_at {
+        let (_, rows) = run_one(spec, data, &calm_at(calm, condition), &bar)
+            .map_err(|e| format!("calm level flight at {}: {e}", condition_name(condition)))?;
+        calm_all.push(CalmAt {
+            condition,
+            residual: residual(&rows, settle),
+        });
+    }
     let mut tracking_figs = Vec::new();
     for ((intensity, s), reference) in turbulent.iter().zip(ideal) {
         let (_, rows) = run_one(spec, data, s, &bar)?;
@@ -317,9 +364,10 @@ pub fn fly(
     }
     Ok(ClosedLoopResult {
         actuator: spec.name().to_string(),
-        checks: checks(req, &calm_fig, &tracking_figs),
-        worst_ratio: worst_ratio(req, &calm_fig, &tracking_figs),
+        checks: checks(req, &calm_all, &tracking_figs),
+        worst_ratio: worst_ratio(req, &calm_all, &tracking_figs),
         calm: calm_fig,
+        calm_elsewhere: calm_all[1..].to_vec(),
         turbulence: tracking_figs,
         calm_loe_power_w: power,
     })
@@ -389,8 +437,16 @@ pub fn run(resources: &Path, a: ClosedLoopArgs) -> Result<Vec<ClosedLoopResult>,
         .par_iter()
         .map(|spec| fly(spec, &data, &req, &calm, &turbulent, &ideal))
         .collect::<Result<_, _>>()?;
-    let per_rad = normal_acceleration_per_rad(&data, calm.mach, calm.altitude_m);
-    let bound_rad = req.residual_oscillation.normal_acceleration_max_g / per_rad;
+    let bound_g = req.residual_oscillation.normal_acceleration_max_g;
+    let mut trims = vec![FlightCondition {
+        mach: calm.mach,
+        altitude_m: calm.altitude_m,
+    }];
+    trims.extend(req.residual_oscillation.also_at.iter().copied());
+    let per_rad: Vec<(FlightCondition, f64)> = trims
+        .iter()
+        .map(|&c| (c, normal_acceleration_per_rad(&data, c.mach, c.altitude_m)))
+        .collect();
     let table = table_markdown(&results);
     println!(
         "The closed-loop lines ({}): each actuator on the four elevons, {} flown by its flight control; in calm air measured from {} s, in turbulence against ADMIRE's actuator through the same gusts (seed {}), from {} s:\n",
@@ -402,10 +458,18 @@ pub fn run(resources: &Path, a: ClosedLoopArgs) -> Result<Vec<ClosedLoopResult>,
     );
     print!("{table}");
     println!(
-        "\nAt the surface: the four elevons together give {:.3} g per degree here, so ±{} g is ±{:.2}° of them oscillating together (quasi-static, from the aircraft's aerodynamics). Per actuator, calm: the LOE's command oscillation and RMS error, its mean power at the engine shaft:",
-        per_rad.to_radians(),
-        req.residual_oscillation.normal_acceleration_max_g,
-        bound_rad.to_degrees()
+        "\nAt the surface (quasi-static, from the aircraft's aerodynamics), ±{bound_g} g is the four elevons oscillating together by {}. Per actuator, calm at {}: the LOE's command oscillation and RMS error, its mean power at the engine shaft:",
+        per_rad
+            .iter()
+            .map(|&(c, g)| format!(
+                "±{:.2}° at {} ({:.3} g per degree)",
+                (bound_g / g).to_degrees(),
+                condition_name(c),
+                g.to_radians()
+            ))
+            .collect::<Vec<_>>()
+            .join(", "),
+        condition_name(trims[0])
     );
     let spreads: Vec<(String, f64)> = turbulent
         .iter()
@@ -437,8 +501,7 @@ pub fn run(resources: &Path, a: ClosedLoopArgs) -> Result<Vec<ClosedLoopResult>,
     crate::write_file(&a.out.join("closed_loop.md"), &table)?;
     let json = serde_json::json!({
         "requirement": a.requirement,
-        "surface_normal_acceleration_g_per_rad": per_rad,
-        "surface_bound_rad": bound_rad,
+        "surface_normal_acceleration_g_per_rad": per_rad.iter().map(|&(c, g)| serde_json::json!({"condition": c, "g_per_rad": g, "bound_rad": bound_g / g})).collect::<Vec<_>>(),
         "ideal_loe_command_spread_rad": spreads.iter().cloned().collect::<std::collections::BTreeMap<_, _>>(),
         "results": results,
     });

@@ -88,11 +88,27 @@ const CALM: &str = "calm level flight";
 const LIGHT: &str = "light turbulence";
 const MODERATE: &str = "moderate turbulence";
 
-/// ADMIRE's actuator against itself: every figure zero, the check of the comparison itself.
+/// ADMIRE's actuator against itself through the same gusts: every figure zero, the check of
+/// the comparison itself; and in calm air at every trim, what is left of the trim's transient
+/// once the requirement's settling time has passed is below 1e-4 g (its `settle_s` claim).
 #[test]
 fn the_ideal_actuator_flies_as_its_own_reference() {
     let r = flown("ideal", &[]);
-    assert!(r.worst_ratio < 1e-6, "{r:#?}");
+    for (_, t) in &r.turbulence {
+        assert_eq!(
+            [
+                t.normal_acceleration_rms_g,
+                t.pitch_attitude_rms_rad,
+                t.bank_rms_rad
+            ],
+            [0.0; 3],
+            "{r:#?}"
+        );
+    }
+    assert_eq!(r.calm_elsewhere.len(), 2, "the requirement's other trims");
+    for calm in std::iter::once(&r.calm).chain(r.calm_elsewhere.iter().map(|c| &c.residual)) {
+        assert!(calm.normal_acceleration_g < 1e-4, "{r:#?}");
+    }
 }
 
 #[test]
@@ -118,17 +134,18 @@ fn the_deha_holds_level_flight_still() {
 }
 
 /// A miss: the DHA's force levels, a new one at most every 20 ms, still leave a limit cycle
-/// of 0.058 g in calm level flight at its energy design (0.24 g before it).
+/// in calm level flight at its energy design: 0.058 g at Mach 0.5 and 1000 m (0.24 g before
+/// it), 0.136 g and 4.5 mil of pitch at the transit's Mach 0.7 and 4000 m.
 #[test]
-#[ignore = "miss: the DHA's calm level flight oscillates by 0.058 g against 0.05 g"]
+#[ignore = "miss: the DHA's calm level flight oscillates by 0.058 g (Mach 0.5, 1000 m) and 0.136 g (Mach 0.7, 4000 m) against 0.05 g"]
 fn the_dha_holds_level_flight_still() {
     assert_lines_met(&flown("dha", &[]), &[CALM]);
 }
 
 /// A miss: the digital actuators' hold bands, whatever their width, add a dead band the
 /// gusts' small commands fall into; the bank then wanders from ADMIRE's actuator's flight
-/// (VSDEHA 3.9 mil RMS in light turbulence, 6.5 in moderate; DHA 4.6 and 7.2; DEHA 4.6 in
-/// moderate, against 3 mil), and moderate turbulence's normal acceleration by 0.06 g.
+/// (VSDEHA 3.9 mil RMS in light turbulence, 6.5 in moderate; DHA 4.6 and 7.2; DEHA 3.0 and
+/// 4.7, against 3 mil), and moderate turbulence's normal acceleration by 0.06 g.
 #[test]
 #[ignore = "miss: digital actuators' bank in turbulence 3.9 to 7.2 mil RMS against 3 mil"]
 fn the_digital_actuators_track_turbulence() {
@@ -156,9 +173,9 @@ fn previous_controls_hunt_in_level_flight() {
 }
 
 /// Our figures beside the two misses above, each within ±10 %: the DHA's calm normal
-/// acceleration 0.058 g; the bank's RMS difference in light / moderate turbulence, VSDEHA
-/// 3.90 / 6.53 mil, DHA 4.64 / 7.19 mil, DEHA 2.45 / 4.60 mil; moderate n_z VSDEHA 0.059 g,
-/// DEHA 0.056 g.
+/// acceleration 0.058 g at Mach 0.5 and 1000 m, 0.136 g at Mach 0.7 and 4000 m; the bank's RMS
+/// difference in light / moderate turbulence, VSDEHA 3.90 / 6.53 mil, DHA 4.64 / 7.19 mil, DEHA
+/// 3.03 / 4.69 mil; moderate n_z VSDEHA 0.059 g, DEHA 0.056 g.
 #[test]
 fn closed_loop_misses_pin() {
     let near = |x: f64, pinned: f64| (x / pinned - 1.0).abs() <= 0.1;
@@ -168,6 +185,16 @@ fn closed_loop_misses_pin() {
         "{:.4} g",
         dha.calm.normal_acceleration_g
     );
+    let transit = dha.calm_elsewhere[0];
+    assert_eq!(
+        (transit.condition.mach, transit.condition.altitude_m),
+        (0.7, 4000.0)
+    );
+    assert!(
+        near(transit.residual.normal_acceleration_g, 0.136),
+        "{:.4} g",
+        transit.residual.normal_acceleration_g
+    );
     for (id, r) in [
         ("vsdeha", flown("vsdeha", &[])),
         ("dha", dha),
@@ -176,7 +203,7 @@ fn closed_loop_misses_pin() {
         let (bank, nz) = match id {
             "vsdeha" => ([3.90e-3, 6.53e-3], Some(0.059)),
             "dha" => ([4.64e-3, 7.19e-3], None),
-            _ => ([2.45e-3, 4.60e-3], Some(0.056)),
+            _ => ([3.03e-3, 4.69e-3], Some(0.056)),
         };
         for (k, (intensity, t)) in r.turbulence.iter().enumerate() {
             assert!(

@@ -44,6 +44,18 @@ pub struct ResidualOscillation {
     pub normal_acceleration_max_g: f64,
     pub pitch_attitude_max_rad: f64,
     pub bank_max_rad: f64,
+    /// the same flight at these trims too: a design is judged over the holds it flies, not at
+    /// one condition
+    #[serde(default)]
+    pub also_at: Vec<FlightCondition>,
+}
+
+/// A trim: Mach number and altitude.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlightCondition {
+    pub mach: f64,
+    pub altitude_m: f64,
 }
 
 /// The same flight in turbulence against ADMIRE's actuator's, the same gusts.
@@ -224,6 +236,13 @@ impl Requirement {
             r.pitch_attitude_max_rad,
         )?;
         positive("residual_oscillation.bank_max_rad", r.bank_max_rad)?;
+        for (k, c) in r.also_at.iter().enumerate() {
+            positive(&format!("residual_oscillation.also_at[{k}].mach"), c.mach)?;
+            finite(
+                &format!("residual_oscillation.also_at[{k}].altitude_m"),
+                c.altitude_m,
+            )?;
+        }
         let t = &self.turbulence_tracking;
         positive("turbulence_tracking.duration_s", t.duration_s)?;
         positive("turbulence_tracking.settle_s", t.settle_s)?;
