@@ -140,6 +140,18 @@ pub struct Row {
     pub flown_s: f64,
     #[serde(flatten)]
     pub totals: Totals,
+    /// the mission's calm holds, as `vsdeha mission` measures them
+    #[serde(default)]
+    pub calm_holds: Vec<CalmHold>,
+}
+
+/// A calm hold of a case's mission: its trim and residual oscillation.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct CalmHold {
+    pub segment: String,
+    pub mach: f64,
+    pub altitude_m: f64,
+    pub residual: crate::closed_loop::Residual,
 }
 
 /// Every combination of `parameters`' values, the last name varying fastest.
@@ -337,6 +349,19 @@ pub fn run_case(cases: &Cases, index: usize) -> Result<Row, String> {
         error: run.error.clone(),
         flown_s: run.flown_s,
         totals: Totals::of(&run),
+        calm_holds: run
+            .segments
+            .iter()
+            .filter(|g| g.turbulence == "calm")
+            .filter_map(|g| {
+                g.hold.as_ref().map(|h| CalmHold {
+                    segment: g.name.clone(),
+                    mach: g.mach,
+                    altitude_m: g.altitude_m,
+                    residual: h.residual,
+                })
+            })
+            .collect(),
     })
 }
 
@@ -354,6 +379,7 @@ impl Row {
             error: Some(error),
             flown_s: 0.0,
             totals: Totals::default(),
+            calm_holds: Vec::new(),
         }
     }
 }
@@ -418,7 +444,7 @@ pub fn csv(rows: &[Row]) -> String {
 }
 
 /// `p` as an absolute path: a worker process may start elsewhere.
-pub(crate) fn absolute(p: &Path) -> Result<PathBuf, String> {
+pub fn absolute(p: &Path) -> Result<PathBuf, String> {
     std::path::absolute(p).map_err(|e| format!("{}: {e}", p.display()))
 }
 

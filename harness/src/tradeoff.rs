@@ -7,6 +7,10 @@
 //! rule every energy design follows, since no point of a digital actuator meets every line:
 //! of the points meeting the most bench lines, those holding calm level flight the best, the
 //! lowest E(1 h). The run says whether each data file's design is the rule's choice.
+//!
+//! With `--mission` every point is also flown through a mission (the sortie), on this
+//! machine's cores or on Dask as `vsdeha sweep` flies its cases: the four elevons' energy at
+//! the engine shaft and the mission's calm holds give a second front per architecture.
 
 use crate::actuator_run::{resolve, run_one, ActuatorSpec};
 use crate::closed_loop;
@@ -30,6 +34,28 @@ pub struct TradeoffArgs {
     /// output directory
     #[arg(long, default_value = "out/tradeoff")]
     pub out: PathBuf,
+    /// also fly every point through this mission (resources/missions/sortie.toml, say): its four
+    /// elevons' energy at the engine shaft and its calm holds, a second front
+    #[arg(long)]
+    pub mission: Option<PathBuf>,
+    /// where the mission's flights run
+    #[command(flatten)]
+    pub on: crate::mission_sweep::Where,
+}
+
+/// What one design point did through the mission of `--mission`.
+#[derive(Debug, Clone, Serialize)]
+pub struct MissionFigures {
+    /// the four elevons at the engine shaft, J
+    pub energy_engine_shaft_j: f64,
+    pub standby_engine_shaft_w: Option<f64>,
+    pub motion_engine_shaft_j: Option<f64>,
+    pub calm_holds: Vec<crate::mission_sweep::CalmHold>,
+    /// the worst calm hold's residual oscillation over the requirement's bounds
+    pub worst_calm_hold_ratio: f64,
+    /// the worse of that and the closed-loop lines'
+    pub worst_ratio: f64,
+    pub on_front: bool,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -85,6 +111,8 @@ pub struct Point {
     pub is_design: bool,
     /// the point the selection rule picks among its architecture's
     pub chosen_by_rule: bool,
+    /// through `--mission`'s mission
+    pub mission: Option<MissionFigures>,
 }
 
 /// How the selection rule ranks a point: bench lines met, calm level-flight lines met, then
@@ -210,7 +238,94 @@ fn evaluate(
         is_design: point.parameters.is_empty(),
         chosen_by_rule: false,
         closed_loop: cl,
+        mission: None,
     })
+}
+
+/// The worst of a mission's calm holds, each figure over its bound.
+fn worst_calm_hold(req: &Requirement, holds: &[crate::mission_sweep::CalmHold]) -> f64 {
+    let r = &req.residual_oscillation;
+    holds
+        .iter()
+        .map(|h| {
+            (h.residual.normal_acceleration_g / r.normal_acceleration_max_g)
+                .max(h.residual.pitch_attitude_rad / r.pitch_attitude_max_rad)
+                .max(h.residual.bank_rad / r.bank_max_rad)
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Flies every point's FMU and parameters through `mission` where `on` says; the figures in
+/// `points`' order.
+fn fly_mission(
+    resources: &Path,
+    mission: &Path,
+    out: &Path,
+    on: &crate::mission_sweep::Where,
+    req: &Requirement,
+    specs: &[ActuatorSpec],
+    points: &mut [Point],
+) -> Result<f64, String> {
+    use crate::mission_sweep::{absolute, Case, Cases};
+    let (resources, out, mission) = (absolute(resources)?, absolute(out)?, absolute(mission)?);
+    aircraft::mission::Mission::load(&mission, &resources)?;
+    let name = mission.display().to_string();
+    let mut cases = Vec::new();
+    for (index, spec) in specs.iter().enumerate() {
+        cases.push(Case {
+            index,
+            mission: name.clone(),
+            mission_path: mission.clone(),
+            actuator: spec.name().to_string(),
+            fmu: absolute(&spec.path)?,
+            parameters: spec.parameters.clone(),
+            seed_offset: 0,
+            out: out.join("mission").join(index.to_string()),
+        });
+    }
+    let cases = Cases {
+        plan: mission.clone(),
+        resources,
+        keep_timeseries: false,
+        cases,
+    };
+    eprintln!(
+        "tradeoff: {} points through {}, on {}",
+        specs.len(),
+        mission.display(),
+        on.describe()
+    );
+    let started = std::time::Instant::now();
+    let rows = on.execute(&cases, &out.join("mission_cases.json"))?;
+    let wall = started.elapsed().as_secs_f64();
+    for (p, r) in points.iter_mut().zip(&rows) {
+        let energy = r
+            .totals
+            .energy_engine_shaft_j
+            .filter(|_| r.flown && r.completed);
+        let Some(energy) = energy else {
+            return Err(format!(
+                "{} '{}' through {}: {}",
+                p.actuator,
+                p.name,
+                mission.display(),
+                r.error
+                    .as_deref()
+                    .unwrap_or("no energy at the engine shaft")
+            ));
+        };
+        let calm = worst_calm_hold(req, &r.calm_holds);
+        p.mission = Some(MissionFigures {
+            energy_engine_shaft_j: energy,
+            standby_engine_shaft_w: r.totals.standby_engine_shaft_w,
+            motion_engine_shaft_j: r.totals.motion_engine_shaft_j,
+            calm_holds: r.calm_holds.clone(),
+            worst_calm_hold_ratio: calm,
+            worst_ratio: calm.max(p.worst_closed_loop_ratio),
+            on_front: false,
+        });
+    }
+    Ok(wall)
 }
 
 pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
@@ -233,6 +348,10 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         .iter()
         .filter(|x| a.actuators.is_empty() || a.actuators.contains(&x.actuator))
         .collect();
+    if a.mission.is_none() && a.on.engine != crate::mission_sweep::Engine::Local {
+        return Err("--engine, --scheduler and --workers are for --mission's flights".into());
+    }
+    a.on.check()?;
     let mut jobs = Vec::new();
     for arch in &chosen {
         let base = resolve(&arch.actuator, resources, &fmu_dir)?;
@@ -242,6 +361,7 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
             jobs.push((spec, p));
         }
     }
+    let specs: Vec<ActuatorSpec> = jobs.iter().map(|(spec, _)| spec.clone()).collect();
     let started = std::time::Instant::now();
     let mut points: Vec<Point> = jobs
         .into_par_iter()
@@ -255,6 +375,18 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         .collect::<Result<_, _>>()?;
     let wall = started.elapsed().as_secs_f64();
     std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    let mission_wall = match &a.mission {
+        Some(m) => Some(fly_mission(
+            resources,
+            m,
+            &a.out,
+            &a.on,
+            &req,
+            &specs,
+            &mut points,
+        )?),
+        None => None,
+    };
     for arch in &chosen {
         let idx: Vec<usize> = (0..points.len())
             .filter(|&k| points[k].actuator == arch.actuator)
@@ -276,6 +408,26 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         if let Some(k) = chosen {
             points[k].chosen_by_rule = true;
         }
+        let mission_xy: Vec<(f64, f64)> = idx
+            .iter()
+            .map(|&k| {
+                points[k]
+                    .mission
+                    .as_ref()
+                    .map_or((f64::NAN, f64::NAN), |m| {
+                        (m.worst_ratio, m.energy_engine_shaft_j / 1e3)
+                    })
+            })
+            .collect();
+        let mission_front: Vec<usize> = pareto_front(&mission_xy)
+            .into_iter()
+            .map(|j| idx[j])
+            .collect();
+        for &k in &mission_front {
+            if let Some(m) = points[k].mission.as_mut() {
+                m.on_front = true;
+            }
+        }
         println!("\n{} — design: {}", arch.actuator, arch.design);
         println!(
             "  {:34} {:>9} {:>9} {:>10} {:>9} {:>9} {:>7} {:>6} {:>8}",
@@ -291,8 +443,16 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         );
         for &k in &idx {
             let p = &points[k];
+            let mission = p.mission.as_ref().map_or(String::new(), |m| {
+                format!(
+                    "  mission {:.1} kJ, worst {:.2}{}",
+                    m.energy_engine_shaft_j / 1e3,
+                    m.worst_ratio,
+                    if m.on_front { " (its front)" } else { "" }
+                )
+            });
             println!(
-                "  {:34} {:>9.1} {:>9.0} {:>10.1} {:>9.1} {:>9.3} {:>7.2} {:>3}/{:<2} {:>8}{}{}{}",
+                "  {:34} {:>9.1} {:>9.0} {:>10.1} {:>9.1} {:>9.3} {:>7.2} {:>3}/{:<2} {:>8}{}{}{}{mission}",
                 p.name,
                 p.standby_w,
                 p.motion_j,
@@ -316,66 +476,37 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
                 );
             }
         }
-        let group = |f: &dyn Fn(&Point) -> bool| -> Vec<(f64, f64)> {
-            idx.iter()
-                .filter(|&&k| f(&points[k]))
-                .map(|&k| {
-                    (
-                        points[k].worst_closed_loop_ratio,
-                        points[k].energy_1h_j / 1e3,
-                    )
-                })
-                .collect()
-        };
-        let previous = |p: &Point| {
-            p.parameters
-                .iter()
-                .any(|(k, v)| k == "control_design" && *v == 1.0)
-        };
-        let groups = [
-            crate::plots::PointGroup {
-                name: "design points",
-                points: group(&|p| !p.feasible && !p.is_design && !previous(p)),
-                emphasis: false,
-            },
-            crate::plots::PointGroup {
-                name: "inside every line",
-                points: group(&|p| p.feasible && !p.is_design && !previous(p)),
-                emphasis: false,
-            },
-            crate::plots::PointGroup {
-                name: "the control it replaced",
-                points: group(&previous),
-                emphasis: true,
-            },
-            crate::plots::PointGroup {
-                name: "the energy design",
-                points: group(&|p| p.is_design),
-                emphasis: true,
-            },
-        ];
-        let front_xy: Vec<(f64, f64)> = front
-            .iter()
-            .map(|&k| {
-                (
-                    points[k].worst_closed_loop_ratio,
-                    points[k].energy_1h_j / 1e3,
-                )
-            })
-            .collect();
-        if let Err(e) = crate::plots::front_chart(
+        let roll_turn = |p: &Point| Some((p.worst_closed_loop_ratio, p.energy_1h_j / 1e3));
+        draw_front(
             &a.out.join(format!("front_{}", arch.actuator)),
             &format!("{}: energy against the closed-loop lines", arch.actuator),
-            "worst closed-loop line, measured / bound",
             "LOE E(1 h) at the engine shaft, kJ (roll-turn's standby and motion)",
-            &groups,
-            &front_xy,
-            1.0,
-        ) {
-            eprintln!("vsdeha: {e}");
+            &points,
+            &idx,
+            &front,
+            &roll_turn,
+        );
+        if let Some(m) = &a.mission {
+            let stem = m
+                .file_stem()
+                .map_or("mission".into(), |s| s.to_string_lossy());
+            let through = |p: &Point| {
+                p.mission
+                    .as_ref()
+                    .map(|m| (m.worst_ratio, m.energy_engine_shaft_j / 1e3))
+            };
+            draw_front(
+                &a.out.join(format!("front_{}_{stem}", arch.actuator)),
+                &format!("{}: the {stem}'s energy against the lines", arch.actuator),
+                &format!("four elevons' {stem} energy at the engine shaft, kJ"),
+                &points,
+                &idx,
+                &mission_front,
+                &through,
+            );
         }
     }
-    let mut csv = String::from("actuator,point,parameters,standby_w,motion_j,energy_1h_j,roll_turn_rms_error_deg,calm_hold_w,bench_lines_met,bench_lines,worst_closed_loop_ratio,feasible,on_front,is_design,chosen_by_rule\n");
+    let mut csv = String::from("actuator,point,parameters,standby_w,motion_j,energy_1h_j,roll_turn_rms_error_deg,calm_hold_w,bench_lines_met,bench_lines,worst_closed_loop_ratio,feasible,on_front,is_design,chosen_by_rule,mission_energy_engine_shaft_j,mission_worst_calm_hold_ratio,mission_worst_ratio,mission_on_front\n");
     for p in &points {
         let params = p
             .parameters
@@ -383,8 +514,16 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
             .map(|(k, v)| format!("{k}={v}"))
             .collect::<Vec<_>>()
             .join(";");
+        let m = p.mission.as_ref();
+        let mission = format!(
+            "{},{},{},{}",
+            m.map_or(String::new(), |m| m.energy_engine_shaft_j.to_string()),
+            m.map_or(String::new(), |m| m.worst_calm_hold_ratio.to_string()),
+            m.map_or(String::new(), |m| m.worst_ratio.to_string()),
+            m.map_or(String::new(), |m| m.on_front.to_string()),
+        );
         csv.push_str(&format!(
-            "{},{},{params},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{params},{},{},{},{},{},{},{},{},{},{},{},{},{mission}\n",
             p.actuator,
             p.name,
             p.standby_w,
@@ -412,5 +551,72 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         crate::cores(),
         a.out.display()
     );
+    if let (Some(m), Some(w)) = (&a.mission, mission_wall) {
+        println!(
+            "and each through {} in {w:.1} s on {}: front_<actuator>_{} (PNG, SVG)",
+            m.display(),
+            a.on.describe(),
+            m.file_stem()
+                .map_or("mission".into(), |s| s.to_string_lossy())
+        );
+    }
     Ok(points)
+}
+
+/// One architecture's front chart: each point's (worst line over its bound, energy) from
+/// `value`, grouped as designs, feasible points, the control the design replaced and the design.
+fn draw_front(
+    stem: &Path,
+    title: &str,
+    y_label: &str,
+    points: &[Point],
+    idx: &[usize],
+    front: &[usize],
+    value: &dyn Fn(&Point) -> Option<(f64, f64)>,
+) {
+    let group = |f: &dyn Fn(&Point) -> bool| -> Vec<(f64, f64)> {
+        idx.iter()
+            .filter(|&&k| f(&points[k]))
+            .filter_map(|&k| value(&points[k]))
+            .collect()
+    };
+    let previous = |p: &Point| {
+        p.parameters
+            .iter()
+            .any(|(k, v)| k == "control_design" && *v == 1.0)
+    };
+    let groups = [
+        crate::plots::PointGroup {
+            name: "design points",
+            points: group(&|p| !p.feasible && !p.is_design && !previous(p)),
+            emphasis: false,
+        },
+        crate::plots::PointGroup {
+            name: "inside every line",
+            points: group(&|p| p.feasible && !p.is_design && !previous(p)),
+            emphasis: false,
+        },
+        crate::plots::PointGroup {
+            name: "the control it replaced",
+            points: group(&previous),
+            emphasis: true,
+        },
+        crate::plots::PointGroup {
+            name: "the energy design",
+            points: group(&|p| p.is_design),
+            emphasis: true,
+        },
+    ];
+    let front_xy: Vec<(f64, f64)> = front.iter().filter_map(|&k| value(&points[k])).collect();
+    if let Err(e) = crate::plots::front_chart(
+        stem,
+        title,
+        "worst closed-loop line, measured / bound",
+        y_label,
+        &groups,
+        &front_xy,
+        1.0,
+    ) {
+        eprintln!("vsdeha: {e}");
+    }
 }

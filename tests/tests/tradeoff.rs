@@ -1,9 +1,11 @@
 //! The energy–tracking trade-off of each architecture's control (`vsdeha tradeoff`, plan
 //! resources/tradeoff/elevon.toml): each data file's energy design is the one the plan's
 //! selection rule picks among the points flown (of those meeting the most bench lines, those
-//! holding calm level flight the best, the lowest E(1 h)), and where a digital actuator's
-//! previous control hunted, the energy design draws less over the hour.
+//! holding calm level flight the best at every trim the requirement names, the lowest
+//! E(1 h)), and where a digital actuator's previous control hunted, the energy design draws
+//! less over the hour. (`--mission` on either engine: harness/tests/tradeoff.rs.)
 
+use vsdeha_harness::mission_sweep::{Engine, Where};
 use vsdeha_harness::tradeoff::{run, Point, TradeoffArgs};
 use vsdeha_tests::resources;
 
@@ -15,6 +17,12 @@ fn points() -> Vec<Point> {
             plan: resources().join("tradeoff/elevon.toml"),
             actuators: vec![],
             out,
+            mission: None,
+            on: Where {
+                engine: Engine::Local,
+                scheduler: None,
+                workers: None,
+            },
         },
     )
     .expect("the trade-off runs")
@@ -35,7 +43,7 @@ fn every_energy_design_is_its_selection_rule_s_choice_and_saves_over_the_previou
         assert_eq!(of.iter().filter(|p| p.chosen_by_rule).count(), 1, "{id}");
     }
     // the hold bands the energy designs replaced hunted through the flight control; holding
-    // still costs less (VSDEHA 521.7 → 149.5 kJ over the hour, DEHA 1933.8 → 1172.9)
+    // still costs less (VSDEHA 587.6 → 197.4 kJ over the hour, DEHA 1981.0 → 1237.4)
     for id in ["vsdeha", "deha"] {
         let e = |previous: bool| {
             points
