@@ -262,7 +262,7 @@
       <Real unit="rad/s" displayUnit="rpm" min="1.0" max="400.0" start="122.0"/>
     </ScalarVariable>
     <!-- index 59 --><ScalarVariable name="hold_tolerance" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="position error inside which the rod is held">
-      <Real unit="m" min="1e-6" max="0.01" start="1.25e-5"/>
+      <Real unit="m" min="1e-6" max="0.01" start="7.5e-6"/>
     </ScalarVariable>
     <!-- index 60 --><ScalarVariable name="piston_mass" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="the piston and rod's own mass (the surface adds surface_inertia / lever_arm²)">
       <Real unit="kg" min="0.1" max="10000.0" start="2.0"/>
@@ -313,7 +313,7 @@
       <Real min="0.1" max="10.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 76 --><ScalarVariable name="release_tolerance" valueReference="312" causality="parameter" variability="fixed" initial="exact" description="a held rod is released once its error leaves this band (hysteresis); 0: the hold band itself">
-      <Real unit="m" displayUnit="mm" min="0.0" max="0.01" start="5e-5"/>
+      <Real unit="m" displayUnit="mm" min="0.0" max="0.01" start="3e-5"/>
     </ScalarVariable>
     <!-- index 77 --><ScalarVariable name="hold_speed" valueReference="313" causality="parameter" variability="fixed" initial="exact" description="the motor's speed once a hold has lasted spin_down_after; 0: the fixed speed always">
       <Real unit="rad/s" displayUnit="rpm" min="0.0" max="400.0" start="31.4"/>

@@ -223,16 +223,16 @@ fn the_continuous_loops_fly_as_their_references() {
 
 /// A miss: the digital actuators' fast flights differ from their references by degrees and by
 /// percent, as their references differ from themselves (the pin below). Roll-turn: VSDEHA
-/// 0.63° and 2.5 % of a returned energy, DHA 3.8° and 33 %, DEHA 5.1° and 23 %.
+/// 0.63° and 2.5 % of a returned energy, DHA 3.8° and 33 %, DEHA 4.2° and 37 %.
 #[test]
-#[ignore = "miss: fast against reference, roll-turn: VSDEHA 0.63°, DHA 3.8°, DEHA 5.1°"]
+#[ignore = "miss: fast against reference, roll-turn: VSDEHA 0.63°, DHA 3.8°, DEHA 4.2°"]
 fn the_switching_loops_fly_as_their_references() {
     let m = misses(&["vsdeha", "dha", "deha"]);
     assert!(m.is_empty(), "{m:#?}");
 }
 
 /// Our figures beside that miss, the LOE's energy at the engine shaft in the roll-turn, fast
-/// over reference, each within ±0.5 point: VSDEHA −0.3 %, DHA +3.5 %, DEHA −7.6 %; and the
+/// over reference, each within ±0.5 point: VSDEHA −0.3 %, DHA +3.5 %, DEHA −1.6 %; and the
 /// largest deflection difference of each within ±20 %.
 #[test]
 fn fast_against_reference_pin() {
@@ -241,7 +241,7 @@ fn fast_against_reference_pin() {
     for (id, pct, deg) in [
         ("vsdeha", -0.3, 0.63),
         ("dha", 3.5, 3.76),
-        ("deha", -7.6, 5.06),
+        ("deha", -1.6, 4.18),
     ] {
         let e = |s: &serde_json::Value| {
             run_of(s, id)["surfaces"]["LOE"]["energy_engine_shaft_j"]

@@ -128,20 +128,20 @@ fn the_fmus_follow_the_large_signal_sine() {
 }
 
 /// A miss: the DEHA's energy design stops and restarts its velocity levels through a ±5° sine
-/// (−2.65 dB against −1.5 dB); its previous control, whose hold band was 0.23°, met it
+/// (−1.94 dB against −1.5 dB); its previous control, whose hold band was 0.23°, met it
 /// (−1.37 dB) and missed the resolution step (0.21°) and sines (held still at ±0.1°). Its velocity loop has no feed-forward of
 /// the command's rate: the P loop's lag on a ramp, 1.6° here, is what the levels chase.
 #[test]
-#[ignore = "miss: DEHA ±5° at 1 Hz: gain -2.65 dB against -1.5 dB"]
+#[ignore = "miss: DEHA ±5° at 1 Hz: gain -1.94 dB against -1.5 dB"]
 fn deha_follows_the_large_signal_sine() {
     frequency_point("deha", 5.0, 1.0);
 }
 
 /// Our figures beside the two sine misses, each within ±0.3 dB: the EHA's ±0.1° at 1 Hz,
-/// −6.03 dB; the DEHA's ±5° at 1 Hz, −2.65 dB.
+/// −6.03 dB; the DEHA's ±5° at 1 Hz, −1.94 dB.
 #[test]
 fn sine_misses_pin() {
-    for (id, amplitude_deg, pinned_db) in [("eha", 0.1, -6.03), ("deha", 5.0, -2.65)] {
+    for (id, amplitude_deg, pinned_db) in [("eha", 0.1, -6.03), ("deha", 5.0, -1.94)] {
         let s = bench(id);
         let m = sine(&s.specs[0], &s, amplitude_deg, 1.0).expect("the sine runs");
         assert!(

@@ -180,14 +180,14 @@ fn the_sizing_duty_is_the_ideal_actuators_peak_hinge_moment() {
 
 /// Our figures beside the three misses below, each within ±2 % (a change that moves one fails
 /// here, and the book's roll-turn table moves with it): LOE hydraulic input over forward
-/// power SHA 4394 J, DHA 2965 J, DEHA 586 J, VSDEHA 95.8 J; savings DHA 1.48×, DEHA 7.50×,
+/// power SHA 4394 J, DHA 2965 J, DEHA 687 J, VSDEHA 95.8 J; savings DHA 1.48×, DEHA 6.40×,
 /// VSDEHA 45.9×.
 #[test]
 fn loe_energies_and_savings_pin() {
     for (name, joules, saving) in [
         ("sha", 4394.0, 1.0),
         ("dha", 2965.0, 1.482),
-        ("deha", 586.1, 7.497),
+        ("deha", 686.9, 6.397),
         ("vsdeha", 95.8, 45.86),
     ] {
         let e = loe_hydraulic(name);
@@ -230,10 +230,10 @@ fn dha_spends_more_than_the_deha() {
 }
 
 /// Each LOE saving against the SHA within a factor of two of the thesis's (DHA 3.5×, DEHA 9.5×)
-/// at the nominal SHA (0.5 L/min null leakage, 21 MPa). Ours: DHA 1.5×, DEHA 7.5× — the DEHA
+/// at the nominal SHA (0.5 L/min null leakage, 21 MPa). Ours: DHA 1.5×, DEHA 6.4× — the DEHA
 /// now within, the DHA 2.4 times short (the book, "The roll-turn comparison").
 #[test]
-#[ignore = "miss: DHA 1.5× (thesis 3.5×) on the LOE; DEHA 7.5× (thesis 9.5×) is within"]
+#[ignore = "miss: DHA 1.5× (thesis 3.5×) on the LOE; DEHA 6.4× (thesis 9.5×) is within"]
 fn digital_savings_within_a_factor_of_two_of_the_thesis() {
     for (name, thesis) in [("dha", 3.5), ("deha", 9.5)] {
         let saving = run_of(name).surfaces["LOE"]
@@ -263,7 +263,7 @@ fn vsdeha_saving_within_a_factor_of_two_of_the_thesis() {
 
 /// The comparison at one boundary, LOE at the engine shaft, each within ±2 % (the book's lead
 /// table): standby W and motion J, ideal 0.1 / 54, VSDEHA 54.5 / 1104, EHA 25.3 / 298,
-/// SHA 397.7 / 1216, DHA 282.4 / 3005, DEHA 313.3 / 2850, the electronics' housekeeping in.
+/// SHA 397.7 / 1216, DHA 282.4 / 3005, DEHA 342.8 / 3298, the electronics' housekeeping in.
 #[test]
 fn loe_standby_and_motion_at_the_engine_shaft_pin() {
     for (name, standby, motion) in [
@@ -271,7 +271,7 @@ fn loe_standby_and_motion_at_the_engine_shaft_pin() {
         ("eha", 25.3, 298.0),
         ("sha", 397.7, 1216.0),
         ("dha", 282.4, 3005.0),
-        ("deha", 313.3, 2850.0),
+        ("deha", 342.8, 3298.0),
     ] {
         let s = &run_of(name).surfaces["LOE"];
         let p = s.standby_power_w.engine_shaft.expect("standby");
@@ -363,10 +363,11 @@ fn predicted_and_flown(name: &str) -> (f64, f64) {
 }
 
 /// Standby and motion measured on the 18 s flight predict the energy a flight twice as long
-/// draws at the engine shaft, within 2 % (LOE): ideal +1.9 %, SHA +0.4 %, DHA +0.3 %.
+/// draws at the engine shaft, within 2 % (LOE): ideal +1.9 %, SHA +0.4 %, DHA +0.3 %, DEHA
+/// −0.7 %.
 #[test]
 fn standby_and_motion_predict_a_flight_twice_as_long() {
-    for name in ["ideal", "sha", "dha"] {
+    for name in ["ideal", "sha", "dha", "deha"] {
         let (predicted, flown) = predicted_and_flown(name);
         assert!(
             (predicted / flown - 1.0).abs() <= 0.02,
@@ -376,12 +377,12 @@ fn standby_and_motion_predict_a_flight_twice_as_long() {
 }
 
 /// The same for the loops whose hold costs less the longer it lasts: over 3 s of level flight
-/// the EHA's integrator, the VSDEHA's and the DEHA's spin-down have not settled as they have
-/// over 21 s. Ours (LOE): EHA +4.6 %, VSDEHA +4.9 %, DEHA +6.6 %.
+/// the EHA's integrator and the VSDEHA's corrections have not settled as they have over 21 s.
+/// Ours (LOE): EHA +4.6 %, VSDEHA +4.9 %.
 #[test]
-#[ignore = "miss: E(36 s) from the 18 s flight: EHA +4.6 %, VSDEHA +4.9 %, DEHA +6.6 % on the LOE"]
+#[ignore = "miss: E(36 s) from the 18 s flight: EHA +4.6 %, VSDEHA +4.9 % on the LOE"]
 fn standby_and_motion_predict_a_flight_twice_as_long_digital_and_eha() {
-    let misses: Vec<String> = ["eha", "vsdeha", "deha"]
+    let misses: Vec<String> = ["eha", "vsdeha"]
         .into_iter()
         .filter_map(|name| {
             let (predicted, flown) = predicted_and_flown(name);
@@ -398,10 +399,10 @@ fn standby_and_motion_predict_a_flight_twice_as_long_digital_and_eha() {
 }
 
 /// Our figures beside that miss, each within ±0.5 point: the prediction's error, EHA +4.6 %,
-/// VSDEHA +4.9 %, DEHA +6.6 % (LOE), the electronics' housekeeping in.
+/// VSDEHA +4.9 % (LOE), the electronics' housekeeping in.
 #[test]
 fn standby_and_motion_prediction_pin() {
-    for (name, pinned_pct) in [("eha", 4.6), ("vsdeha", 4.9), ("deha", 6.6)] {
+    for (name, pinned_pct) in [("eha", 4.6), ("vsdeha", 4.9)] {
         let (predicted, flown) = predicted_and_flown(name);
         let off = 100.0 * (predicted / flown - 1.0);
         assert!(

@@ -200,17 +200,17 @@ fn the_ssp_with_the_dha_misses_where_its_force_levels_hunt() {
     );
 }
 
-/// The DEHA's velocity levels likewise, under libcosim: its LOE's shaft energy moves by +17.1 %
-/// against 3.7 %, its altitude by 0.44 m against 0.32 m and its bank by 1.66° against 1.09°
-/// (under fmpy every line holds: +8.5 % against 9.7 %).
+/// The DEHA's velocity levels likewise: under libcosim its LOE's shaft energy moves by −8.3 %
+/// against 2.5 % and its LOE deflection by 4.08° against 2.61°; under fmpy the energy by
+/// +0.80 % against 0.67 %. Bank and altitude hold under both.
 #[test]
 fn the_ssp_with_the_deha_misses_where_its_velocity_levels_hunt() {
     held(
         "deha",
         &[
-            ("libcosim", "bank", 1.665),
-            ("libcosim", "altitude", 0.439),
-            ("libcosim", "LOE engine-shaft energy", 1452.5),
+            ("fmpy", "LOE engine-shaft energy", 75.94),
+            ("libcosim", "LOE deflection", 4.084),
+            ("libcosim", "LOE engine-shaft energy", 787.25),
         ],
     );
 }
@@ -224,7 +224,7 @@ fn the_ssp_with_the_dha_flies_as_the_harness() {
 
 /// A miss: see [`the_ssp_with_the_deha_misses_where_its_velocity_levels_hunt`].
 #[test]
-#[ignore = "miss: the DEHA's LOE shaft energy under libcosim differs from the harness's by 17.1 % against the coupling's 3.7 %"]
+#[ignore = "miss: the DEHA's LOE shaft energy under libcosim differs from the harness's by 8.3 % against the coupling's 2.5 %"]
 fn the_ssp_with_the_deha_flies_as_the_harness() {
     held("deha", &[]);
 }
