@@ -1,8 +1,9 @@
 //! `vsdeha closed-loop`: the requirement's closed-loop lines, each actuator on the four elevons
 //! of the aircraft and flown by its flight control (resources/requirements/elevon-actuator.toml
-//! `[residual_oscillation]`, `[turbulence_tracking]`): calm, trimmed level flight with no sustained
-//! oscillation above MIL-F-8785C's residual limits, and the same flight in light and moderate
-//! turbulence tracking ADMIRE's actuator's flight through the same gusts.
+//! `[residual_oscillation]`, `[turbulence_tracking]`): calm, trimmed level flight, at the
+//! scenario's trim and at each of `also_at`, with no sustained oscillation above MIL-F-8785C's
+//! residual limits, and the same flight in light and moderate turbulence tracking ADMIRE's
+//! actuator's flight through the same gusts.
 
 use crate::actuator_run::{resolve_all, run_one, ActuatorSpec};
 use crate::response::requirement::{FlightCondition, Requirement};

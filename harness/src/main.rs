@@ -33,11 +33,12 @@ enum Command {
     /// Run a bench scenario file and write timeseries.csv and summary.json
     Bench(bench::BenchArgs),
     /// The requirement's closed-loop lines: each actuator on the aircraft in calm, trimmed level
-    /// flight (residual oscillation) and in light and moderate turbulence (tracking ADMIRE's
-    /// actuator's flight through the same gusts)
+    /// flight at each of the requirement's trims (residual oscillation) and in light and moderate
+    /// turbulence (tracking ADMIRE's actuator's flight through the same gusts)
     ClosedLoop(closed_loop::ClosedLoopArgs),
     /// Each architecture's control design against its energy: design points of a plan flown
-    /// through the roll-turn, the bench lines and the closed-loop lines; the Pareto front
+    /// through the roll-turn, the bench lines and the closed-loop lines, and with --mission
+    /// through a mission too (locally or on Dask); the Pareto fronts
     Tradeoff(tradeoff::TradeoffArgs),
     /// Every architecture's installed mass and volume and the fuel it costs over a mission
     /// (mass carried, shaft energy, heat), from a `vsdeha mission` summary

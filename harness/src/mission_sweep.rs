@@ -120,6 +120,10 @@ pub struct Case {
 pub struct Cases {
     pub plan: PathBuf,
     pub resources: PathBuf,
+    /// the requirement whose settling time the holds are measured from (None: the elevon's,
+    /// resources/requirements/elevon-actuator.toml)
+    #[serde(default)]
+    pub requirement: Option<PathBuf>,
     pub keep_timeseries: bool,
     pub cases: Vec<Case>,
 }
@@ -300,6 +304,7 @@ pub fn expand(plan: &Path, resources: &Path, out: &Path) -> Result<Cases, String
     Ok(Cases {
         plan: plan.to_path_buf(),
         resources: resources.to_path_buf(),
+        requirement: None,
         keep_timeseries: file.keep_timeseries,
         cases,
     })
@@ -325,7 +330,10 @@ pub fn run_case(cases: &Cases, index: usize) -> Result<Row, String> {
     };
     let timeseries = cases.keep_timeseries.then_some(case.out.as_path());
     // the holds' figures as `vsdeha mission` measures them, from the requirement's settling
-    let requirement = cases.resources.join("requirements/elevon-actuator.toml");
+    let requirement = cases
+        .requirement
+        .clone()
+        .unwrap_or_else(|| cases.resources.join("requirements/elevon-actuator.toml"));
     let settle_s = crate::response::requirement::Requirement::load(&requirement)?
         .residual_oscillation
         .settle_s;

@@ -5,8 +5,8 @@
 //! (`vsdeha closed-loop`). A point is feasible when it meets every line; the Pareto front is
 //! the set no other point beats on both energy and the worst closed-loop line. The selection
 //! rule every energy design follows, since no point of a digital actuator meets every line:
-//! of the points meeting the most bench lines, those holding calm level flight the best, the
-//! lowest E(1 h). The run says whether each data file's design is the rule's choice.
+//! of the points meeting the most bench lines, those holding calm level flight the best at
+//! every trim of the requirement, the lowest E(1 h). The run says whether each data file's design is the rule's choice.
 //!
 //! With `--mission` every point is also flown through a mission (the sortie), on this
 //! machine's cores or on Dask as `vsdeha sweep` flies its cases: the four elevons' energy at
@@ -51,8 +51,9 @@ pub struct MissionFigures {
     pub standby_engine_shaft_w: Option<f64>,
     pub motion_engine_shaft_j: Option<f64>,
     pub calm_holds: Vec<crate::mission_sweep::CalmHold>,
-    /// the worst calm hold's residual oscillation over the requirement's bounds
-    pub worst_calm_hold_ratio: f64,
+    /// the worst calm hold's residual oscillation over the requirement's bounds (None: the
+    /// mission has no calm hold)
+    pub worst_calm_hold_ratio: Option<f64>,
     /// the worse of that and the closed-loop lines'
     pub worst_ratio: f64,
     pub on_front: bool,
@@ -242,30 +243,48 @@ fn evaluate(
     })
 }
 
-/// The worst of a mission's calm holds, each figure over its bound.
-fn worst_calm_hold(req: &Requirement, holds: &[crate::mission_sweep::CalmHold]) -> f64 {
+/// The worst of a mission's calm holds, each figure over its bound (None without a calm hold;
+/// NaN where a figure is).
+fn worst_calm_hold(req: &Requirement, holds: &[crate::mission_sweep::CalmHold]) -> Option<f64> {
     let r = &req.residual_oscillation;
     holds
         .iter()
         .map(|h| {
-            (h.residual.normal_acceleration_g / r.normal_acceleration_max_g)
-                .max(h.residual.pitch_attitude_rad / r.pitch_attitude_max_rad)
-                .max(h.residual.bank_rad / r.bank_max_rad)
+            let w = &h.residual;
+            worse(
+                worse(
+                    w.normal_acceleration_g / r.normal_acceleration_max_g,
+                    w.pitch_attitude_rad / r.pitch_attitude_max_rad,
+                ),
+                w.bank_rad / r.bank_max_rad,
+            )
         })
-        .fold(0.0, f64::max)
+        .reduce(worse)
 }
 
-/// Flies every point's FMU and parameters through `mission` where `on` says; the figures in
-/// `points`' order.
+/// The larger, NaN if either is (`f64::max` would drop it).
+fn worse(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
+/// Flies every point's FMU and parameters through `mission` where `on` says, its holds measured
+/// as `requirement` (`req`, loaded) says; the figures in `points`' order, the wall time and
+/// the points that could not be flown.
+#[allow(clippy::too_many_arguments)]
 fn fly_mission(
     resources: &Path,
     mission: &Path,
     out: &Path,
     on: &crate::mission_sweep::Where,
+    requirement: &Path,
     req: &Requirement,
     specs: &[ActuatorSpec],
     points: &mut [Point],
-) -> Result<f64, String> {
+) -> Result<(f64, Vec<String>), String> {
     use crate::mission_sweep::{absolute, Case, Cases};
     let (resources, out, mission) = (absolute(resources)?, absolute(out)?, absolute(mission)?);
     aircraft::mission::Mission::load(&mission, &resources)?;
@@ -285,6 +304,7 @@ fn fly_mission(
     }
     let cases = Cases {
         plan: mission.clone(),
+        requirement: Some(absolute(requirement)?),
         resources,
         keep_timeseries: false,
         cases,
@@ -298,13 +318,17 @@ fn fly_mission(
     let started = std::time::Instant::now();
     let rows = on.execute(&cases, &out.join("mission_cases.json"))?;
     let wall = started.elapsed().as_secs_f64();
-    for (p, r) in points.iter_mut().zip(&rows) {
+    let mut failed = Vec::new();
+    for (k, (p, r)) in points.iter_mut().zip(&rows).enumerate() {
+        if r.case != k {
+            return Err(format!("the mission's row {k} is case {}", r.case));
+        }
         let energy = r
             .totals
             .energy_engine_shaft_j
             .filter(|_| r.flown && r.completed);
         let Some(energy) = energy else {
-            return Err(format!(
+            failed.push(format!(
                 "{} '{}' through {}: {}",
                 p.actuator,
                 p.name,
@@ -313,6 +337,7 @@ fn fly_mission(
                     .as_deref()
                     .unwrap_or("no energy at the engine shaft")
             ));
+            continue;
         };
         let calm = worst_calm_hold(req, &r.calm_holds);
         p.mission = Some(MissionFigures {
@@ -321,14 +346,25 @@ fn fly_mission(
             motion_engine_shaft_j: r.totals.motion_engine_shaft_j,
             calm_holds: r.calm_holds.clone(),
             worst_calm_hold_ratio: calm,
-            worst_ratio: calm.max(p.worst_closed_loop_ratio),
+            worst_ratio: calm.map_or(p.worst_closed_loop_ratio, |c| {
+                worse(c, p.worst_closed_loop_ratio)
+            }),
             on_front: false,
         });
     }
-    Ok(wall)
+    Ok((wall, failed))
 }
 
 pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
+    let on = &a.on;
+    if a.mission.is_none()
+        && (on.engine != crate::mission_sweep::Engine::Local
+            || on.scheduler.is_some()
+            || on.workers.is_some())
+    {
+        return Err("--engine, --scheduler and --workers are for --mission's flights".into());
+    }
+    a.on.check()?;
     let plan = Plan::load(&a.plan)?;
     for name in &a.actuators {
         if !plan.architectures.iter().any(|x| &x.actuator == name) {
@@ -337,7 +373,8 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
             ));
         }
     }
-    let req = Requirement::load(&resources.join(&plan.requirement))?;
+    let requirement = resources.join(&plan.requirement);
+    let req = Requirement::load(&requirement)?;
     let roll_turn = RollTurn::load(&resources.join(&plan.scenario))?;
     let data = AircraftData::load(&resources.join(&roll_turn.aircraft))?;
     let (calm, turbulent) = closed_loop::scenarios(resources, &req)?;
@@ -348,10 +385,6 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         .iter()
         .filter(|x| a.actuators.is_empty() || a.actuators.contains(&x.actuator))
         .collect();
-    if a.mission.is_none() && a.on.engine != crate::mission_sweep::Engine::Local {
-        return Err("--engine, --scheduler and --workers are for --mission's flights".into());
-    }
-    a.on.check()?;
     let mut jobs = Vec::new();
     for arch in &chosen {
         let base = resolve(&arch.actuator, resources, &fmu_dir)?;
@@ -375,17 +408,21 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         .collect::<Result<_, _>>()?;
     let wall = started.elapsed().as_secs_f64();
     std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
-    let mission_wall = match &a.mission {
-        Some(m) => Some(fly_mission(
-            resources,
-            m,
-            &a.out,
-            &a.on,
-            &req,
-            &specs,
-            &mut points,
-        )?),
-        None => None,
+    let (mission_wall, mission_failed) = match &a.mission {
+        Some(m) => {
+            let (wall, failed) = fly_mission(
+                resources,
+                m,
+                &a.out,
+                &a.on,
+                &requirement,
+                &req,
+                &specs,
+                &mut points,
+            )?;
+            (Some(wall), failed)
+        }
+        None => (None, Vec::new()),
     };
     for arch in &chosen {
         let idx: Vec<usize> = (0..points.len())
@@ -480,6 +517,7 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         draw_front(
             &a.out.join(format!("front_{}", arch.actuator)),
             &format!("{}: energy against the closed-loop lines", arch.actuator),
+            "worst closed-loop line, measured / bound",
             "LOE E(1 h) at the engine shaft, kJ (roll-turn's standby and motion)",
             &points,
             &idx,
@@ -498,6 +536,9 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
             draw_front(
                 &a.out.join(format!("front_{}_{stem}", arch.actuator)),
                 &format!("{}: the {stem}'s energy against the lines", arch.actuator),
+                &format!(
+                    "worst of the closed-loop lines and the {stem}'s calm holds, measured / bound"
+                ),
                 &format!("four elevons' {stem} energy at the engine shaft, kJ"),
                 &points,
                 &idx,
@@ -518,7 +559,8 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
         let mission = format!(
             "{},{},{},{}",
             m.map_or(String::new(), |m| m.energy_engine_shaft_j.to_string()),
-            m.map_or(String::new(), |m| m.worst_calm_hold_ratio.to_string()),
+            m.and_then(|m| m.worst_calm_hold_ratio)
+                .map_or(String::new(), |r| r.to_string()),
             m.map_or(String::new(), |m| m.worst_ratio.to_string()),
             m.map_or(String::new(), |m| m.on_front.to_string()),
         );
@@ -560,14 +602,23 @@ pub fn run(resources: &Path, a: TradeoffArgs) -> Result<Vec<Point>, String> {
                 .map_or("mission".into(), |s| s.to_string_lossy())
         );
     }
+    if let Some(first) = mission_failed.first() {
+        return Err(format!(
+            "{} of {} points could not be flown through the mission (points.csv leaves their mission columns empty); the first: {first}",
+            mission_failed.len(),
+            points.len()
+        ));
+    }
     Ok(points)
 }
 
 /// One architecture's front chart: each point's (worst line over its bound, energy) from
 /// `value`, grouped as designs, feasible points, the control the design replaced and the design.
+#[allow(clippy::too_many_arguments)]
 fn draw_front(
     stem: &Path,
     title: &str,
+    x_label: &str,
     y_label: &str,
     points: &[Point],
     idx: &[usize],
@@ -608,15 +659,9 @@ fn draw_front(
         },
     ];
     let front_xy: Vec<(f64, f64)> = front.iter().filter_map(|&k| value(&points[k])).collect();
-    if let Err(e) = crate::plots::front_chart(
-        stem,
-        title,
-        "worst closed-loop line, measured / bound",
-        y_label,
-        &groups,
-        &front_xy,
-        1.0,
-    ) {
+    if let Err(e) =
+        crate::plots::front_chart(stem, title, x_label, y_label, &groups, &front_xy, 1.0)
+    {
         eprintln!("vsdeha: {e}");
     }
 }

@@ -689,6 +689,7 @@ fn fly(
     let cases = Cases {
         plan: absolute(plan_path)?,
         resources,
+        requirement: None,
         keep_timeseries: false,
         cases,
     };

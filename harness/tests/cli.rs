@@ -474,7 +474,7 @@ fn mission_refuses_a_missing_file_and_an_unknown_manoeuvre_before_flying() {
 }
 
 #[test]
-fn sweep_and_mission_refuse_a_missing_plan_bad_engines_and_thread_counts() {
+fn sweep_mission_and_tradeoff_refuse_a_missing_plan_bad_engines_and_thread_counts() {
     refused(&["sweep"], &["--plan"]);
     refused(
         &["sweep", "--plan", "no/such/plan.toml"],
@@ -516,6 +516,16 @@ fn sweep_and_mission_refuse_a_missing_plan_bad_engines_and_thread_counts() {
     );
     refused(&["mission", "--elevon-threads", "0"], &["--elevon-threads"]);
     refused(&["mission", "--elevon-threads", "5"], &["--elevon-threads"]);
+    // the trade-off's engine flags run its --mission flights: without one they are refused
+    // before anything is flown
+    for flags in [
+        &["--engine", "dask"][..],
+        &["--workers", "2"],
+        &["--scheduler", "tcp://localhost:8786"],
+    ] {
+        let args: Vec<&str> = ["tradeoff"].iter().chain(flags).copied().collect();
+        refused(&args, &["--mission"]);
+    }
 }
 
 /// The FMU library is found beside the program and never rebuilt; one named with

@@ -1,7 +1,6 @@
 //! `vsdeha tradeoff --mission`: every design point flown through a mission too, on this
 //! machine's cores or on a local Dask cluster of two workers, gives the same points byte for
-//! byte; each point flies with its own parameters, and a mission's worst line is never better
-//! than the closed loop's alone.
+//! byte; each point flies with its own parameters, and the mission's calm hold is measured.
 
 mod common;
 
@@ -64,10 +63,9 @@ fn a_mission_flies_every_point_alike_on_either_engine() {
         .collect();
     assert!(energy.iter().all(|e| *e > 0.0), "{local}");
     assert!(energy[0] != energy[1], "the two points fly alike: {local}");
+    // the short mission's calm hold measured, and ADMIRE's actuator holding still in it
     for r in &rows {
-        assert!(
-            value(r, "mission_worst_ratio") >= value(r, "worst_closed_loop_ratio"),
-            "{local}"
-        );
+        let calm = value(r, "mission_worst_calm_hold_ratio");
+        assert!((0.0..0.05).contains(&calm), "{local}");
     }
 }

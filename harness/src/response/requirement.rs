@@ -1,6 +1,7 @@
 //! The elevon actuator's dynamic requirement (resources/requirements/elevon-actuator.toml):
 //! the load it is measured against, the step, the rates, the stiffness and the frequency
-//! points, each with its source in the file.
+//! points on the bench, and the closed-loop lines on the aircraft (calm level flight at its
+//! trims, tracking in turbulence), each with its source in the file.
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -44,8 +45,8 @@ pub struct ResidualOscillation {
     pub normal_acceleration_max_g: f64,
     pub pitch_attitude_max_rad: f64,
     pub bank_max_rad: f64,
-    /// the same flight at these trims too: a design is judged over the holds it flies, not at
-    /// one condition
+    /// the same flight trimmed at these too (the sortie's other calm holds' trims): a design is
+    /// judged at the trims it holds at, not at one
     #[serde(default)]
     pub also_at: Vec<FlightCondition>,
 }
@@ -237,11 +238,19 @@ impl Requirement {
         )?;
         positive("residual_oscillation.bank_max_rad", r.bank_max_rad)?;
         for (k, c) in r.also_at.iter().enumerate() {
-            positive(&format!("residual_oscillation.also_at[{k}].mach"), c.mach)?;
-            finite(
-                &format!("residual_oscillation.also_at[{k}].altitude_m"),
-                c.altitude_m,
-            )?;
+            // as a scenario's trim (aircraft::scenario::RollTurn::load)
+            if !(c.mach > 0.05 && c.mach < 1.2) {
+                return Err(format!(
+                    "field 'residual_oscillation.also_at[{k}].mach' = {} must be above 0.05 and below 1.2",
+                    c.mach
+                ));
+            }
+            if !(c.altitude_m.is_finite() && c.altitude_m >= 0.0) {
+                return Err(format!(
+                    "field 'residual_oscillation.also_at[{k}].altitude_m' = {} must be a number ≥ 0",
+                    c.altitude_m
+                ));
+            }
         }
         let t = &self.turbulence_tracking;
         positive("turbulence_tracking.duration_s", t.duration_s)?;
