@@ -234,8 +234,11 @@ impl Flight {
     /// before the flight is flown).
     pub fn held(&self) -> Now {
         let trim = self.trim.surfaces;
+        let obs = self.aircraft.observe(&trim);
         Now {
-            obs: self.aircraft.observe(&trim),
+            // at the flight condition the observation has just computed
+            hinge_moments: crate::aero::hinge_moments(&self.aircraft.data, &obs.condition, &trim),
+            obs,
             pilot: PilotCommand {
                 roll_rate_rad_s: 0.0,
                 pitch_rate_rad_s: 0.0,
@@ -243,7 +246,6 @@ impl Flight {
                 throttle: self.trim.throttle,
             },
             commands: trim,
-            hinge_moments: self.aircraft.hinge_moments(&trim),
         }
     }
 
@@ -257,7 +259,8 @@ impl Flight {
         let commands = self
             .fcs
             .step(dt, &pilot, &obs, &self.aircraft.state.rate_body_rad_s);
-        let hinge_moments = self.aircraft.hinge_moments(&self.deflections);
+        let hinge_moments =
+            crate::aero::hinge_moments(&self.aircraft.data, &obs.condition, &self.deflections);
         Now {
             obs,
             pilot,

@@ -145,14 +145,4 @@ impl Aircraft {
         self.engine.step(dt, throttle);
         self.time_s += dt;
     }
-
-    pub fn hinge_moments(&self, d: &Surfaces) -> Surfaces {
-        let air = isa(-self.state.position_ned_m.z);
-        let fc = aero::condition(
-            &(self.state.velocity_body_m_s + self.gust.velocity_body_m_s),
-            air.density_kg_m3,
-            air.speed_of_sound_m_s,
-        );
-        aero::hinge_moments(&self.data, &fc, d)
-    }
 }

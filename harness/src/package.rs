@@ -247,8 +247,27 @@ pub fn package(
     out: &Path,
     library: Option<&Path>,
 ) -> Result<PathBuf, String> {
-    let kind = kind(identifier)?;
-    write_fmu(kind, resources, out, &library_bytes(library)?)
+    let mut paths = package_named(&[identifier], resources, out, library)?;
+    Ok(paths.remove(0))
+}
+
+/// Writes `out/<identifier>.fmu` for each named model, the library read once; their paths in
+/// that order.
+pub fn package_named(
+    identifiers: &[&str],
+    resources: &Path,
+    out: &Path,
+    library: Option<&Path>,
+) -> Result<Vec<PathBuf>, String> {
+    let kinds = identifiers
+        .iter()
+        .map(|id| kind(id))
+        .collect::<Result<Vec<_>, _>>()?;
+    let lib = library_bytes(library)?;
+    kinds
+        .into_iter()
+        .map(|k| write_fmu(k, resources, out, &lib))
+        .collect()
 }
 
 /// Writes every FMU of the family into `out`; returns their paths.

@@ -24,9 +24,11 @@ pub struct SspArgs {
     pub out: PathBuf,
 }
 
-/// How long the aircraft is held at its trim before the roll-turn, s (the harness's pre-roll).
-pub const HOLD_S: f64 = 1.0;
-const SCENARIO: &str = "scenarios/roll-turn.toml";
+/// How long the aircraft is held at its trim before the roll-turn, s (the harness's pre-roll,
+/// as aircraft.fmu's `hold_before` defaults to).
+pub const HOLD_S: f64 = vsdeha::flight::fmu::DEFAULT_HOLD_S;
+/// aircraft.fmu's default scenario, its parameters' defaults.
+const SCENARIO: &str = vsdeha::flight::fmu::SCENARIO_FILE;
 /// The surfaces ADMIRE's actuator flies in the SSP: the harness's (the leading-edge flap is
 /// held at its trim, inside the aircraft).
 use aircraft::flight::OTHERS;
@@ -114,11 +116,36 @@ struct Component {
     parameters: Vec<Parameter>,
 }
 
+/// A connection from a component's connector to another's.
+type Connection = ((String, String), (String, String));
+
+fn link(from: (&str, &str), to: (&str, &str)) -> Connection {
+    (
+        (from.0.to_string(), from.1.to_string()),
+        (to.0.to_string(), to.1.to_string()),
+    )
+}
+
+/// Surface `code`'s loop through the aircraft: its command to the actuator, the actuator's
+/// deflection back.
+fn surface_loop(code: &str) -> [Connection; 2] {
+    [
+        link(
+            ("aircraft", &format!("command_{code}")),
+            (code, "deflection_command"),
+        ),
+        link(
+            (code, "deflection"),
+            ("aircraft", &format!("deflection_{code}")),
+        ),
+    ]
+}
+
 /// The roll-turn's system: its components and connections (from, to), each end
 /// (component, connector).
 struct System {
     components: Vec<Component>,
-    connections: Vec<((String, String), (String, String))>,
+    connections: Vec<Connection>,
     stop_s: f64,
 }
 
@@ -155,12 +182,6 @@ fn system(resources: &Path, actuator: &str) -> Result<System, String> {
     }
     let mut components = Vec::new();
     let mut connections = Vec::new();
-    let link = |from: (&str, &str), to: (&str, &str)| {
-        (
-            (from.0.to_string(), from.1.to_string()),
-            (to.0.to_string(), to.1.to_string()),
-        )
-    };
     for s in Surface::ELEVONS {
         let code = s.code();
         for (c, kind, unit) in [
@@ -185,18 +206,14 @@ fn system(resources: &Path, actuator: &str) -> Result<System, String> {
                 Value::Real(data.hinge_inertia_kg_m2(s), "kg.m2"),
             )],
         });
-        connections.push(link(
-            ("aircraft", &format!("command_{code}")),
-            (code, "deflection_command"),
-        ));
+        // command and deflection as every surface's, the hinge moment between them
+        let [command, deflection] = surface_loop(code);
+        connections.push(command);
         connections.push(link(
             ("aircraft", &format!("hinge_moment_{code}")),
             (code, "hinge_moment"),
         ));
-        connections.push(link(
-            (code, "deflection"),
-            ("aircraft", &format!("deflection_{code}")),
-        ));
+        connections.push(deflection);
     }
     let ideal = &data.ideal_actuator;
     for s in OTHERS {
@@ -232,14 +249,7 @@ fn system(resources: &Path, actuator: &str) -> Result<System, String> {
                 ),
             ],
         });
-        connections.push(link(
-            ("aircraft", &format!("command_{code}")),
-            (code, "deflection_command"),
-        ));
-        connections.push(link(
-            (code, "deflection"),
-            ("aircraft", &format!("deflection_{code}")),
-        ));
+        connections.extend(surface_loop(code));
     }
     components.insert(0, aircraft);
     Ok(System {
@@ -349,9 +359,7 @@ fn stage_fmus(resources: &Path, actuator: &str, staging: &Path) -> Result<Vec<Pa
     if actuator != "ideal" {
         ids.push(actuator);
     }
-    ids.into_iter()
-        .map(|id| crate::package::package(id, resources, staging, None))
-        .collect()
+    crate::package::package_named(&ids, resources, staging, None)
 }
 
 pub fn run(resources: &Path, a: SspArgs) -> Result<(), String> {

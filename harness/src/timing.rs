@@ -117,8 +117,9 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         .unwrap_or(Path::new("/nonexistent"))
         .to_path_buf();
     let mut each = Vec::new();
-    let packaged = crate::package::package_all(resources, &dir, None)?;
-    for (id, path) in crate::package::identifiers().into_iter().zip(packaged) {
+    let ids = crate::package::identifiers();
+    let packaged = crate::package::package_named(&ids, resources, &dir, None)?;
+    for (id, path) in ids.into_iter().zip(packaged) {
         let import: Fmi2Import = fmi::import::from_path(&path).map_err(|e| e.to_string())?;
         let wall = best(a.repeat, || {
             step_through_fmi(&import, n, h).map_err(|e| format!("{id}: {e}"))

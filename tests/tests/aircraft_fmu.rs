@@ -147,11 +147,19 @@ fn import() -> Fmi2Import {
     fmi::import::from_path::<Fmi2Import>(packaged("aircraft")).expect("imports")
 }
 
-fn started(imp: &Fmi2Import, name: &str, parameters: &[(u32, f64)]) -> InstanceCS {
+fn started(
+    imp: &Fmi2Import,
+    name: &str,
+    reals: &[(u32, f64)],
+    integers: &[(u32, i32)],
+) -> InstanceCS {
     let mut i = imp.instantiate_cs(name, false, true).expect("instantiates");
     Common::setup_experiment(&mut i, None, 0.0, None).unwrap();
     Common::enter_initialization_mode(&mut i).unwrap();
-    for &(r, v) in parameters {
+    for &(r, v) in integers {
+        i.set_integer(&[r], &[v]).unwrap();
+    }
+    for &(r, v) in reals {
         i.set_real(&[r], &[v]).unwrap();
     }
     Common::exit_initialization_mode(&mut i).unwrap();
@@ -225,7 +233,10 @@ fn calls_in_a_wrong_state_are_refused_and_reset_makes_it_usable() {
 #[test]
 fn one_10_ms_step_equals_ten_1_ms_steps_and_a_fraction_is_refused() {
     let imp = import();
-    let (mut a, mut b) = (started(&imp, "ten", &[]), started(&imp, "one", &[]));
+    let (mut a, mut b) = (
+        started(&imp, "ten", &[], &[]),
+        started(&imp, "one", &[], &[]),
+    );
     let mut c = [0.0; 4];
     for k in 0..700 {
         let t = k as f64 * 1e-2;
@@ -242,7 +253,7 @@ fn one_10_ms_step_equals_ten_1_ms_steps_and_a_fraction_is_refused() {
     let mut roll = [0.0];
     a.get_real(&[15], &mut roll).unwrap();
     assert!(roll[0].abs() > 0.5, "the aircraft rolled: {} rad", roll[0]);
-    let f = &mut started(&imp, "fraction", &[]);
+    let f = &mut started(&imp, "fraction", &[], &[]);
     assert!(f.do_step(0.0, 1.5e-3, true).is_err(), "1.5 steps of 1 ms");
 }
 
@@ -293,13 +304,12 @@ fn refused_values_lose_nothing() {
 fn a_restored_state_continues_bit_identically() {
     let imp = import();
     let gusty = |name: &str| {
-        let mut i = imp.instantiate_cs(name, false, true).unwrap();
-        Common::setup_experiment(&mut i, None, 0.0, None).unwrap();
-        Common::enter_initialization_mode(&mut i).unwrap();
-        i.set_integer(&[vr::TURBULENCE], &[2]).unwrap();
-        i.set_integer(&[vr::TURBULENCE_SEED], &[11]).unwrap();
-        Common::exit_initialization_mode(&mut i).unwrap();
-        i
+        started(
+            &imp,
+            name,
+            &[],
+            &[(vr::TURBULENCE, 2), (vr::TURBULENCE_SEED, 11)],
+        )
     };
     let mut i = gusty("saved");
     run(&mut i, &imp, 0.0, 620, 1e-2);
@@ -336,16 +346,11 @@ fn a_restored_state_continues_bit_identically() {
 fn instances_are_independent_and_reset_is_fresh() {
     let imp = import();
     let alone = {
-        let mut i = started(&imp, "alone", &[]);
+        let mut i = started(&imp, "alone", &[], &[]);
         run(&mut i, &imp, 0.0, 800, 1e-2)
     };
-    let mut a = started(&imp, "together", &[]);
-    let mut other = imp.instantiate_cs("gusty", false, true).unwrap();
-    Common::setup_experiment(&mut other, None, 0.0, None).unwrap();
-    Common::enter_initialization_mode(&mut other).unwrap();
-    other.set_integer(&[vr::TURBULENCE], &[2]).unwrap();
-    other.set_real(&[vr::MACH], &[0.7]).unwrap();
-    Common::exit_initialization_mode(&mut other).unwrap();
+    let mut a = started(&imp, "together", &[], &[]);
+    let mut other = started(&imp, "gusty", &[(vr::MACH, 0.7)], &[(vr::TURBULENCE, 2)]);
     let mut together = Vec::new();
     for k in 0..800 {
         let t = k as f64 * 1e-2;

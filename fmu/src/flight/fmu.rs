@@ -285,7 +285,6 @@ fn info() -> &'static ModelInfo {
             default_step_s: 1.0e-3,
             log_categories: LOG_CATEGORIES,
             units: UNITS,
-            can_get_and_set_state: true,
         }
     })
 }
@@ -461,29 +460,6 @@ impl AircraftFmu {
             .get(k.checked_sub(self.variables.len() - self.rows.len())?)
     }
 
-    fn set_value(&mut self, r: u32, t: VarType, value: f64) -> SetOutcome {
-        let var = *self
-            .index
-            .position(r, t)
-            .map(|k| &self.variables[k])
-            .ok_or_else(|| format!("value reference {r} cannot be set"))?;
-        var.check_range(value)?;
-        match var.causality {
-            Input => self.inputs[(r - vr::DEFLECTION) as usize] = Some(value),
-            Parameter => {
-                let row = self
-                    .row(r, t)
-                    .ok_or_else(|| format!("'{}' is no parameter of the table", var.name))?;
-                let mut settings = self.settings;
-                row.apply(&mut settings, value);
-                self.settings = settings;
-                self.run = None;
-            }
-            _ => return Err(format!("'{}' cannot be set", var.name)),
-        }
-        Ok(None)
-    }
-
     /// One internal step of the flight.
     fn step_once(&mut self) -> Result<(), String> {
         let run = self.run.as_mut().ok_or("not initialised")?;
@@ -503,11 +479,9 @@ impl AircraftFmu {
             }
         }
         if self.settings.other_surfaces == 1 {
-            let commands = run.now.commands;
-            run.flight.step_other_actuators(dt, &commands);
+            run.flight.step_other_actuators(dt, &run.now.commands);
         }
-        let now = run.now;
-        run.flight.advance(dt, &now);
+        run.flight.advance(dt, &run.now);
         run.steps += 1;
         let flown = run.steps - run.hold_steps;
         run.now = run.flight.sense(flown as f64 * dt);
@@ -566,16 +540,27 @@ impl FmuModel for AircraftFmu {
         false
     }
 
-    fn set_real(&mut self, r: u32, v: f64) -> SetOutcome {
-        self.set_value(r, VarType::Real, v)
-    }
-
-    fn set_integer(&mut self, r: u32, v: i32) -> SetOutcome {
-        self.set_value(r, VarType::Integer, v as f64)
-    }
-
-    fn set_boolean(&mut self, r: u32, _v: bool) -> SetOutcome {
-        Err(format!("value reference {r} cannot be set"))
+    fn set_value(&mut self, r: u32, t: VarType, value: f64) -> SetOutcome {
+        let var = *self
+            .index
+            .position(r, t)
+            .map(|k| &self.variables[k])
+            .ok_or_else(|| format!("value reference {r} cannot be set"))?;
+        var.check_range(value)?;
+        match var.causality {
+            Input => self.inputs[(r - vr::DEFLECTION) as usize] = Some(value),
+            Parameter => {
+                let row = self
+                    .row(r, t)
+                    .ok_or_else(|| format!("'{}' is no parameter of the table", var.name))?;
+                let mut settings = self.settings;
+                row.apply(&mut settings, value);
+                self.settings = settings;
+                self.run = None;
+            }
+            _ => return Err(format!("'{}' cannot be set", var.name)),
+        }
+        Ok(None)
     }
 
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {

@@ -205,8 +205,6 @@ pub struct ModelInfo {
     pub default_step_s: f64,
     pub log_categories: &'static [(&'static str, &'static str)],
     pub units: &'static [UnitDef],
-    /// whether fmi2GetFMUstate, fmi2SetFMUstate and their serialisation work
-    pub can_get_and_set_state: bool,
 }
 
 /// Whether a value was taken as given, or clamped into its range (the message says how).
@@ -227,9 +225,18 @@ pub trait FmuModel: Send {
     fn get_boolean(&mut self, vr: u32) -> bool;
     /// The value is finite and the variable settable (checked by the caller); the model checks
     /// its range: `Ok(Some(msg))` when it clamped the value (a warning), `Err` when it refused.
-    fn set_real(&mut self, vr: u32, value: f64) -> SetOutcome;
-    fn set_integer(&mut self, vr: u32, value: i32) -> SetOutcome;
-    fn set_boolean(&mut self, vr: u32, value: bool) -> SetOutcome;
+    /// An Integer arrives as its f64, exactly.
+    fn set_value(&mut self, vr: u32, var_type: VarType, value: f64) -> SetOutcome;
+    fn set_real(&mut self, vr: u32, value: f64) -> SetOutcome {
+        self.set_value(vr, VarType::Real, value)
+    }
+    fn set_integer(&mut self, vr: u32, value: i32) -> SetOutcome {
+        self.set_value(vr, VarType::Integer, value as f64)
+    }
+    /// No model has a settable Boolean.
+    fn set_boolean(&mut self, vr: u32, _value: bool) -> SetOutcome {
+        Err(format!("value reference {vr} cannot be set"))
+    }
 
     /// Called by fmi2ExitInitializationMode with the start time: build from the parameters.
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String>;

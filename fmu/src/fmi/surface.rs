@@ -152,7 +152,6 @@ pub const fn actuator_info(
         default_step_s: 1.0e-3,
         log_categories: LOG_CATEGORIES,
         units: UNITS,
-        can_get_and_set_state: true,
     }
 }
 
@@ -504,51 +503,6 @@ impl<M: ActuatorModel> SurfaceFmu<M> {
         (row.variable.causality == Output).then_some(row)
     }
 
-    /// Checks the declared range; the command is then clamped to the surface limits and the
-    /// hinge moment refused beyond twice what the actuator, as the parameters in force make it,
-    /// resists at the present lever arm ([`BLOW_BACK_FACTOR`]).
-    fn set_value(&mut self, vr: u32, t: VarType, v: f64) -> SetOutcome {
-        let var = *self
-            .variable(vr, t)
-            .ok_or_else(|| format!("value reference {vr} cannot be set"))?;
-        var.check_range(v)?;
-        match vr {
-            vr::DEFLECTION_COMMAND => {
-                let k = self.parameters.kinematics();
-                let clamped = v.clamp(k.min_deflection_rad, k.max_deflection_rad);
-                self.deflection_command_rad = clamped;
-                if clamped != v {
-                    return Ok(Some(format!(
-                        "deflection_command {v} rad is beyond the surface travel [{}, {}] rad: clamped to {clamped}",
-                        k.min_deflection_rad, k.max_deflection_rad
-                    )));
-                }
-            }
-            vr::HINGE_MOMENT => {
-                let limit = self.hinge_moment_limit_nm() * BLOW_BACK_FACTOR;
-                if v.abs() > limit {
-                    return Err(format!(
-                        "hinge_moment {v} N·m is beyond twice what the actuator resists at this lever arm ({limit:.1} N·m): the attachment, not modelled, would decide"
-                    ));
-                }
-                self.hinge_moment_nm = v;
-            }
-            vr::FAULT if t == VarType::Integer => self.fault.0 = v as i32,
-            vr::FAULT_SEVERITY => {
-                if !v.is_finite() {
-                    return Err(format!("fault_severity {v} is not a number"));
-                }
-                self.fault.1 = v;
-            }
-            _ if var.causality == Parameter => {
-                self.parameters.set(vr, v);
-                self.apply_parameters();
-            }
-            _ => return Err(format!("'{}' cannot be set", var.name)),
-        }
-        Ok(None)
-    }
-
     /// The largest hinge moment the actuator resists with the parameters in force, N·m.
     pub fn hinge_moment_limit_nm(&self) -> f64 {
         M::Architecture::max_rod_force_n(&self.effective) * self.parameters.get(vr::LEVER_ARM)
@@ -681,16 +635,49 @@ impl<M: ActuatorModel> FmuModel for SurfaceFmu<M> {
         }
     }
 
-    fn set_real(&mut self, r: u32, v: f64) -> SetOutcome {
-        self.set_value(r, VarType::Real, v)
-    }
-
-    fn set_integer(&mut self, r: u32, v: i32) -> SetOutcome {
-        self.set_value(r, VarType::Integer, v as f64)
-    }
-
-    fn set_boolean(&mut self, r: u32, _v: bool) -> SetOutcome {
-        Err(format!("value reference {r} cannot be set"))
+    /// Checks the declared range; the command is then clamped to the surface limits and the
+    /// hinge moment refused beyond twice what the actuator, as the parameters in force make it,
+    /// resists at the present lever arm ([`BLOW_BACK_FACTOR`]).
+    fn set_value(&mut self, vr: u32, t: VarType, v: f64) -> SetOutcome {
+        let var = *self
+            .variable(vr, t)
+            .ok_or_else(|| format!("value reference {vr} cannot be set"))?;
+        var.check_range(v)?;
+        match vr {
+            vr::DEFLECTION_COMMAND => {
+                let k = self.parameters.kinematics();
+                let clamped = v.clamp(k.min_deflection_rad, k.max_deflection_rad);
+                self.deflection_command_rad = clamped;
+                if clamped != v {
+                    return Ok(Some(format!(
+                        "deflection_command {v} rad is beyond the surface travel [{}, {}] rad: clamped to {clamped}",
+                        k.min_deflection_rad, k.max_deflection_rad
+                    )));
+                }
+            }
+            vr::HINGE_MOMENT => {
+                let limit = self.hinge_moment_limit_nm() * BLOW_BACK_FACTOR;
+                if v.abs() > limit {
+                    return Err(format!(
+                        "hinge_moment {v} N·m is beyond twice what the actuator resists at this lever arm ({limit:.1} N·m): the attachment, not modelled, would decide"
+                    ));
+                }
+                self.hinge_moment_nm = v;
+            }
+            vr::FAULT if t == VarType::Integer => self.fault.0 = v as i32,
+            vr::FAULT_SEVERITY => {
+                if !v.is_finite() {
+                    return Err(format!("fault_severity {v} is not a number"));
+                }
+                self.fault.1 = v;
+            }
+            _ if var.causality == Parameter => {
+                self.parameters.set(vr, v);
+                self.apply_parameters();
+            }
+            _ => return Err(format!("'{}' cannot be set", var.name)),
+        }
+        Ok(None)
     }
 
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
