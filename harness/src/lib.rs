@@ -18,6 +18,7 @@ pub mod plots;
 pub mod pumps;
 pub mod response;
 pub mod roll_turn;
+pub mod scratch;
 pub mod sizing;
 pub mod ssp;
 pub mod standby;

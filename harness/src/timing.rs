@@ -116,12 +116,8 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
     );
 
     // 2. the FMU through the fmi crate against the same model in process
-    let fmu = crate::package::package(
-        "vsdeha",
-        resources,
-        &std::env::temp_dir().join(format!("vsdeha-timing-{}", std::process::id())),
-        None,
-    )?;
+    let scratch = crate::scratch::Scratch::new("timing").map_err(|e| e.to_string())?;
+    let fmu = crate::package::package("vsdeha", resources, scratch.path(), None)?;
     let import: Fmi2Import = fmi::import::from_path(&fmu).map_err(|e| e.to_string())?;
     let (duration, h) = (20.0, 1e-3);
     let n = (duration / h) as usize;
@@ -147,13 +143,9 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         100.0 * (via_fmi / in_process - 1.0)
     );
     // every elevon FMU through FMI, the same 20 s: one instance stepped by its importer
-    let dir = fmu
-        .parent()
-        .unwrap_or(Path::new("/nonexistent"))
-        .to_path_buf();
     let mut each = Vec::new();
     let ids = crate::package::identifiers();
-    let packaged = crate::package::package_named(&ids, resources, &dir, None)?;
+    let packaged = crate::package::package_named(&ids, resources, scratch.path(), None)?;
     for (id, path) in ids.iter().zip(&packaged) {
         let import: Fmi2Import = fmi::import::from_path(path).map_err(|e| e.to_string())?;
         let wall = best(a.repeat, || {
@@ -255,13 +247,13 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
 
     // 6. the whole default comparison, as `vsdeha roll-turn` runs it: packaging, every
     //    architecture on the four elevons in parallel, files, charts
-    let out = std::env::temp_dir().join(format!("vsdeha-timing-rt-{}", std::process::id()));
+    let out = crate::scratch::Scratch::new("timing-rt").map_err(|e| e.to_string())?;
     let mut quiet_runs = 0;
     let wall = best(a.repeat, || {
         let args = crate::roll_turn::RollTurnArgs {
             scenario: resources.join("scenarios/roll-turn.toml"),
             actuators: vec![],
-            out: out.clone(),
+            out: out.path().to_path_buf(),
             step_ms: None,
             sweep: false,
             sweep_leakage_lpm: vec![],
@@ -272,8 +264,6 @@ pub fn run(resources: &Path, a: TimingArgs) -> Result<(), String> {
         quiet_runs = crate::roll_turn::run(resources, args)?.len();
         Ok(())
     })?;
-    let _ = std::fs::remove_dir_all(&out);
-    let _ = std::fs::remove_dir_all(&dir);
     println!(
         "roll-turn comparison, {quiet_runs} actuators × 4 elevons + aircraft, {:.0} s: {wall:.2} s wall (packaging, runs, files and charts)",
         rt.duration_s

@@ -24,7 +24,7 @@ struct Flights {
 }
 
 fn fmu_dir() -> std::path::PathBuf {
-    std::env::temp_dir().join(format!("vsdeha-closed-loop-{}", std::process::id()))
+    vsdeha_harness::scratch::path("closed-loop").expect("a scratch folder")
 }
 
 fn flights() -> &'static Flights {

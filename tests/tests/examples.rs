@@ -29,7 +29,7 @@ fn the_energy_example_runs_on_the_motor_driven_fmus() {
     let script = vsdeha_tests::resources().join("../examples/vsdeha_energy.py");
     for id in ["vsdeha", "eha"] {
         let png =
-            std::env::temp_dir().join(format!("vsdeha-example-{id}-{}.png", std::process::id()));
+            vsdeha_harness::scratch::path(&format!("example-{id}.png")).expect("a scratch folder");
         let fmu = vsdeha_tests::packaged(id);
         let (ok, text) = vsdeha_tests::run_python(
             &script,
@@ -98,10 +98,7 @@ fn the_aircraft_example_flies_the_harnesss_roll_turn() {
         .run(&mut elevons, |s| bank = bank.max(s.obs.roll_rad.abs()))
         .unwrap();
     let script = vsdeha_tests::resources().join("../examples/actuator_on_aircraft.py");
-    let png = std::env::temp_dir().join(format!(
-        "vsdeha-example-aircraft-{}.png",
-        std::process::id()
-    ));
+    let png = vsdeha_harness::scratch::path("example-aircraft.png").expect("a scratch folder");
     let aircraft = vsdeha_tests::packaged("aircraft");
     let (ok, text) = vsdeha_tests::run_python(
         &script,
@@ -129,7 +126,7 @@ fn the_aircraft_example_flies_the_harnesss_roll_turn() {
 /// altitude within 10 m, and every elevon draws energy at the shaft.
 #[test]
 fn the_ssp_example_flies_the_roll_turn() {
-    let dir = std::env::temp_dir().join(format!("vsdeha-example-ssp-{}", std::process::id()));
+    let dir = vsdeha_harness::scratch::path("example-ssp").expect("a scratch folder");
     std::fs::create_dir_all(&dir).unwrap();
     let ssp = vsdeha_harness::ssp::write(&vsdeha_tests::resources(), "eha", &dir).unwrap();
     let png = dir.join("roll_turn_ssp.png");

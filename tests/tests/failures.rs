@@ -9,7 +9,7 @@ use vsdeha_tests::{packaged, resources};
 
 #[test]
 fn failures_writes_the_fmea_of_a_failed_elevon() {
-    let out = std::env::temp_dir().join(format!("vsdeha-failures-{}", std::process::id()));
+    let out = vsdeha_harness::scratch::path("failures").expect("a scratch folder");
     let _ = std::fs::remove_dir_all(&out);
     let sha = packaged("sha");
     let cases = run(

@@ -140,7 +140,7 @@ fn out_of_range_inputs_are_refused_or_clamped() {
 /// while another opens it: every open finds a whole archive, and nothing is left beside it.
 #[test]
 fn packaging_in_parallel_never_shows_a_half_written_archive() {
-    let out = std::env::temp_dir().join(format!("vsdeha-parallel-package-{}", std::process::id()));
+    let out = vsdeha_harness::scratch::path("parallel-package").expect("a scratch folder");
     let _ = std::fs::remove_dir_all(&out);
     let resources = vsdeha_tests::resources();
     let lib = vsdeha_tests::fmu_library();

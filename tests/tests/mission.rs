@@ -25,7 +25,7 @@ fn a_mission_books_every_segment_and_repeats_itself() {
         )
         .expect("the mission")
     };
-    let base = std::env::temp_dir().join(format!("vsdeha-mission-{}", std::process::id()));
+    let base = vsdeha_harness::scratch::path("mission").expect("a scratch folder");
     let (a, b) = (base.join("a"), base.join("b"));
     let runs = fly(&a, 1);
     assert_eq!(runs.len(), 1);

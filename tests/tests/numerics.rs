@@ -28,7 +28,7 @@ const ENERGIES: [&str; 4] = [
 ];
 
 fn temp(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("vsdeha-numerics-{}-{name}", std::process::id()))
+    vsdeha_harness::scratch::path(&format!("numerics-{name}")).expect("a scratch folder")
 }
 
 /// The roll-turn with every actuator, its trim altitude moved by `altitude_offset_m`; the

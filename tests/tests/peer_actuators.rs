@@ -347,7 +347,7 @@ fn deha_holding_circulates_its_units_flow_through_the_vent_valves() {
 /// every architecture's configuration.
 #[test]
 fn unknown_keys_in_any_configuration_are_refused_with_their_line() {
-    let dir = std::env::temp_dir().join(format!("vsdeha-bad-keys-{}", std::process::id()));
+    let dir = vsdeha_harness::scratch::path("bad-keys").expect("a scratch folder");
     for (file, table) in [
         ("sha/sha.toml", "[anti_cavitation]"),
         ("dha/dha.toml", "[valve]"),

@@ -16,7 +16,7 @@ fn bench(id: &str) -> Setup {
         stiffness_nm_per_rad: None,
         surface_inertia_kg_m2: None,
         step_ms: 1.0,
-        out: Some(std::env::temp_dir().join(format!("vsdeha-requirement-{}", std::process::id()))),
+        out: Some(vsdeha_harness::scratch::path("requirement").expect("a scratch folder")),
     };
     let mut s = setup(&resources(), &args, "unused").expect("the requirement loads");
     vsdeha_harness::response::resolve_actuators(&resources(), &args, &mut s)
@@ -178,7 +178,7 @@ per_fmu!("eha", eha_meets_the_step, eha_meets_the_small_signal_point);
 /// frequency-response` writes for the six FMUs (docs/frequency-response/ holds the plots' SVGs).
 #[test]
 fn the_book_holds_the_command_s_requirement_table_and_bode_plots() {
-    let out = std::env::temp_dir().join(format!("vsdeha-frequency-{}", std::process::id()));
+    let out = vsdeha_harness::scratch::path("frequency").expect("a scratch folder");
     let args = vsdeha_harness::response::FrequencyArgs {
         common: ResponseArgs {
             actuators: ["ideal", "vsdeha", "eha", "sha", "dha", "deha"]

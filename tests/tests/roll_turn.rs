@@ -12,8 +12,7 @@ const ACTUATORS: [&str; 6] = ["ideal", "vsdeha", "eha", "sha", "dha", "deha"];
 fn comparison() -> &'static (Vec<RunSummary>, PathBuf) {
     static RUNS: OnceLock<(Vec<RunSummary>, PathBuf)> = OnceLock::new();
     RUNS.get_or_init(|| {
-        let out =
-            std::env::temp_dir().join(format!("vsdeha-roll-turn-test-{}", std::process::id()));
+        let out = vsdeha_harness::scratch::path("roll-turn-test").expect("a scratch folder");
         let args = roll_turn_args(
             &ACTUATORS,
             resources().join("scenarios/roll-turn.toml"),
@@ -335,7 +334,7 @@ fn longer_flight() -> &'static Vec<RunSummary> {
     static RUNS: OnceLock<Vec<RunSummary>> = OnceLock::new();
     RUNS.get_or_init(|| {
         let text = std::fs::read_to_string(resources().join("scenarios/roll-turn.toml")).unwrap();
-        let dir = std::env::temp_dir().join(format!("vsdeha-roll-turn-36-{}", std::process::id()));
+        let dir = vsdeha_harness::scratch::path("roll-turn-36").expect("a scratch folder");
         std::fs::create_dir_all(&dir).unwrap();
         let scenario = dir.join("roll-turn-36.toml");
         std::fs::write(

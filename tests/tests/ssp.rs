@@ -92,7 +92,7 @@ struct Line {
 
 /// Flies `actuator`'s SSP with both masters: every line, the table printed.
 fn flown_by_both_masters(actuator: &str) -> Vec<Line> {
-    let dir = std::env::temp_dir().join(format!("vsdeha-ssp-{actuator}-{}", std::process::id()));
+    let dir = vsdeha_harness::scratch::path(&format!("ssp-{actuator}")).expect("a scratch folder");
     std::fs::create_dir_all(&dir).unwrap();
     let ssp = vsdeha_harness::ssp::write(&resources(), actuator, &dir).expect("writes the SSP");
     let flights = [

@@ -10,7 +10,7 @@ use vsdeha_harness::tradeoff::{run, Point, TradeoffArgs};
 use vsdeha_tests::resources;
 
 fn points() -> Vec<Point> {
-    let out = std::env::temp_dir().join(format!("vsdeha-tradeoff-{}", std::process::id()));
+    let out = vsdeha_harness::scratch::path("tradeoff").expect("a scratch folder");
     run(
         &resources(),
         TradeoffArgs {

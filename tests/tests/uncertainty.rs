@@ -11,7 +11,7 @@ use vsdeha_harness::uncertainty::{run, UncertaintyArgs};
 use vsdeha_tests::{resources, roll_turn_args};
 
 fn temp(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("vsdeha-uncertainty-{name}-{}", std::process::id()))
+    vsdeha_harness::scratch::path(&format!("uncertainty-{name}")).expect("a scratch folder")
 }
 
 /// A roll-turn summary of the five architectures, flown once.

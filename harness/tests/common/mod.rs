@@ -15,10 +15,7 @@ pub fn resources() -> PathBuf {
 
 /// An empty folder of this test process's own, `<what>-<name>` under the temporary directory.
 pub fn scratch(what: &str, name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("vsdeha-{what}-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    vsdeha_harness::scratch::folder(&format!("{what}-{name}")).expect("a scratch folder")
 }
 
 /// The program with `args`, from the repository's root, no backtrace asked for.
