@@ -1,71 +1,125 @@
-//! Scratch folders: every one a process makes lies under one folder of its own,
-//! `vsdeha-scratch-<pid>` in the system's temporary directory. A test binary's flights cached
-//! for all its tests (a `static`) outlive every destructor, so the folders cannot all be removed
-//! by the process that made them; instead the first scratch folder a process makes removes the
-//! folders of the processes that have ended (on Linux, where `/proc` says which are running): a
-//! run of the test suite writes about a gigabyte of flights, which would otherwise add up run by
-//! run.
+//! Scratch folders: every one a process makes lies under one folder of its own in the system's
+//! temporary directory, `vsdeha-scratch-<pid>-<ns>`, whose `.lock` the process holds locked
+//! until it ends. A test binary's flights cached for all its tests (a `static`) outlive every
+//! destructor, so the folders cannot all be removed by the process that made them; instead the
+//! first scratch folder a process makes removes every such folder whose lock is free: its
+//! process has ended. A run of the test suite writes about a gigabyte of flights and packaged
+//! FMUs, which would otherwise add up run by run. A folder is only renamed to its final name
+//! once its lock is held, so a process starting beside the sweep is never taken for ended.
 
-use std::path::{Path, PathBuf};
-use std::sync::Once;
+use std::fs::File;
+use std::io;
+use std::path::{Component, Path, PathBuf};
+use std::sync::OnceLock;
 
 const PREFIX: &str = "vsdeha-scratch-";
+const STARTING: &str = "vsdeha-scratch-starting-";
+const LOCK: &str = ".lock";
 
-/// This process's folder of scratch folders.
-fn root() -> PathBuf {
-    std::env::temp_dir().join(format!("{PREFIX}{}", std::process::id()))
+/// This process's folder and the lock that says it is in use.
+struct Root {
+    path: PathBuf,
+    _lock: File,
 }
 
-/// The folders of ended processes, removed once per process.
-fn remove_ended() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        let proc = Path::new("/proc");
-        if proc.join("self").is_dir() {
-            remove_ended_in(&std::env::temp_dir(), |pid| proc.join(pid).exists());
-        } // else no way to tell which processes run: every folder is left
-    });
+/// This process's folder of scratch folders, made (and the ended ones removed) on first use.
+fn root() -> io::Result<&'static Path> {
+    static ROOT: OnceLock<Result<Root, (io::ErrorKind, String)>> = OnceLock::new();
+    match ROOT
+        .get_or_init(|| make_root(&std::env::temp_dir()).map_err(|e| (e.kind(), e.to_string())))
+    {
+        Ok(r) => Ok(&r.path),
+        Err((kind, text)) => Err(io::Error::new(*kind, text.clone())),
+    }
 }
 
-/// Removes the folders `vsdeha-scratch-<pid>` in `dir` whose process is not `running`.
-fn remove_ended_in(dir: &Path, running: impl Fn(&str) -> bool) {
+fn make_root(tmp: &Path) -> io::Result<Root> {
+    remove_ended_in(tmp);
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    let stamp = format!("{}-{nanos}", std::process::id());
+    let starting = tmp.join(format!("{STARTING}{stamp}"));
+    let named = |e: io::Error, p: &Path| io::Error::new(e.kind(), format!("{}: {e}", p.display()));
+    std::fs::create_dir_all(&starting).map_err(|e| named(e, &starting))?;
+    let lock_path = starting.join(LOCK);
+    let lock = File::create(&lock_path).map_err(|e| named(e, &lock_path))?;
+    lock.lock().map_err(|e| named(e, &lock_path))?;
+    let path = tmp.join(format!("{PREFIX}{stamp}"));
+    std::fs::rename(&starting, &path).map_err(|e| named(e, &path))?;
+    Ok(Root { path, _lock: lock })
+}
+
+/// Removes the folders `vsdeha-scratch-…` in `dir` whose `.lock` no process holds. A folder
+/// without one is not judged (a process only names its folder so once it holds the lock).
+fn remove_ended_in(dir: &Path) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
     for e in entries.flatten() {
         let name = e.file_name();
-        let Some(pid) = name.to_str().and_then(|n| n.strip_prefix(PREFIX)) else {
+        let ours = name
+            .to_str()
+            .is_some_and(|n| n.starts_with(PREFIX) && !n.starts_with(STARTING));
+        if !ours || !e.path().is_dir() {
+            continue;
+        }
+        let Ok(lock) = File::open(e.path().join(LOCK)) else {
             continue;
         };
-        if pid.parse::<u32>().is_ok() && !running(pid) && e.path().is_dir() {
+        if lock.try_lock().is_ok() {
+            drop(lock);
             let _ = std::fs::remove_dir_all(e.path());
         }
     }
 }
 
+/// `root/name`, a relative path of plain names (no `..`, nothing absolute: a scratch folder
+/// never reaches outside the process's own).
+fn inside(name: &str) -> io::Result<PathBuf> {
+    let relative = Path::new(name);
+    if name.is_empty()
+        || !relative
+            .components()
+            .all(|c| matches!(c, Component::Normal(_)))
+    {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidInput,
+            format!("a scratch name is a relative path of plain names, not '{name}'"),
+        ));
+    }
+    Ok(root()?.join(relative))
+}
+
 /// An empty folder `name` of this process's own (emptied if it was there), created; a name
-/// with `/` makes nested folders.
-pub fn folder(name: &str) -> std::io::Result<PathBuf> {
-    remove_ended();
-    let d = root().join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d)?;
+/// with `/` makes nested folders. An error names the folder.
+pub fn folder(name: &str) -> io::Result<PathBuf> {
+    let d = inside(name)?;
+    let named = |e: io::Error| io::Error::new(e.kind(), format!("{}: {e}", d.display()));
+    match std::fs::remove_dir_all(&d) {
+        Err(e) if e.kind() != io::ErrorKind::NotFound => return Err(named(e)),
+        _ => {}
+    }
+    std::fs::create_dir_all(&d).map_err(named)?;
     Ok(d)
 }
 
-/// A path `name` in this process's folder, for a file or a folder the caller makes (the folder
-/// it lies in exists).
-pub fn path(name: &str) -> std::io::Result<PathBuf> {
-    remove_ended();
-    std::fs::create_dir_all(root())?;
-    Ok(root().join(name))
+/// A path `name` in this process's folder, for a file or a folder the caller makes; the folder
+/// it lies in exists.
+pub fn path(name: &str) -> io::Result<PathBuf> {
+    let p = inside(name)?;
+    if let Some(parent) = p.parent() {
+        std::fs::create_dir_all(parent)
+            .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", parent.display())))?;
+    }
+    Ok(p)
 }
 
-/// A scratch folder removed when dropped, a panicking test's too (it drops while unwinding).
+/// A scratch folder removed when dropped, on an error's early return too.
 pub struct Scratch(PathBuf);
 
 impl Scratch {
-    pub fn new(name: &str) -> std::io::Result<Scratch> {
+    pub fn new(name: &str) -> io::Result<Scratch> {
         folder(name).map(Scratch)
     }
 
@@ -84,31 +138,54 @@ impl Drop for Scratch {
 mod tests {
     use super::*;
 
-    /// The folders of ended processes go, a running one's stay, and so do folders that only
-    /// look alike (no pid, or a file); a dropped scratch folder is gone.
+    /// A folder whose lock is free goes; one whose lock is held stays, as does this process's
+    /// own, one still starting, one without a lock and a file that only looks alike.
     #[test]
     fn the_folders_of_ended_processes_are_removed() {
         let dir = folder("sweep").unwrap();
         let names = [
-            "vsdeha-scratch-11",
-            "vsdeha-scratch-12",
-            "vsdeha-scratch-x",
-            "vsdeha-11",
-            "vsdeha-scratch-13",
+            "vsdeha-scratch-11-1",
+            "vsdeha-scratch-12-1",
+            "vsdeha-scratch-starting-13-1",
+            "vsdeha-scratch-14-1",
+            "vsdeha-scratch-15-1",
         ];
         for name in &names[..4] {
             std::fs::create_dir_all(dir.join(name).join("flight")).unwrap();
         }
+        for name in &names[..3] {
+            File::create(dir.join(name).join(LOCK)).unwrap();
+        }
         std::fs::write(dir.join(names[4]), "a file").unwrap();
-        remove_ended_in(&dir, |pid| pid == "12");
+        let held = File::open(dir.join(names[1]).join(LOCK)).unwrap();
+        held.lock().unwrap();
+        remove_ended_in(&dir);
         let left: Vec<bool> = names.iter().map(|n| dir.join(n).exists()).collect();
         assert_eq!(left, [false, true, true, true, true]);
+        drop(held);
+        remove_ended_in(&dir);
+        assert!(!dir.join(names[1]).exists());
         std::fs::remove_dir_all(&dir).unwrap();
+
+        // this process's own folder is held: a sweep leaves it
+        let own = root().unwrap();
+        remove_ended_in(own.parent().unwrap());
+        assert!(own.join(LOCK).is_file());
 
         let s = Scratch::new("dropped").unwrap();
         let p = s.path().to_path_buf();
         assert!(p.is_dir());
         drop(s);
         assert!(!p.exists());
+    }
+
+    #[test]
+    fn a_name_reaching_outside_is_refused() {
+        for name in ["", "/tmp/x", "../x", "a/../../x", "."] {
+            let e = folder(name).unwrap_err();
+            assert_eq!(e.kind(), io::ErrorKind::InvalidInput, "{name}");
+            assert!(path(name).is_err(), "{name}");
+        }
+        assert!(folder("a/b").unwrap().ends_with("a/b"));
     }
 }

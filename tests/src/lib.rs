@@ -156,11 +156,7 @@ fn every_packaged() -> &'static [(String, PathBuf)] {
     static FMUS: std::sync::OnceLock<Vec<(String, PathBuf)>> = std::sync::OnceLock::new();
     FMUS.get_or_init(|| {
         let lib = fmu_library();
-        let out = lib
-            .parent()
-            .expect("profile dir")
-            .join("test-fmu")
-            .join(format!("{}", std::process::id()));
+        let out = vsdeha_harness::scratch::folder("test-fmu").expect("a scratch folder");
         let paths = vsdeha_harness::package::package_all(&resources(), &out, Some(&lib))
             .expect("packaging");
         vsdeha::fmi::every_fmu()

@@ -148,9 +148,6 @@ impl Drive {
         }
     }
 
-    /// Gives the drive `share` (0…1) of its torque limit from now on: a lost channel or
-    /// winding, a tripped inverter (0: its current held at zero, the shaft coasting). Only the
-    /// PMSM drive models it.
     /// Steps the drive turning a pump that is solved after it: against the pump's torque of
     /// the last step plus what the pump side has taken of the shaft so far (`pump_shaft_j`) and
     /// the drive has not yet delivered, spread over this step. Stepping on the last step's
@@ -193,6 +190,9 @@ impl Drive {
         }
     }
 
+    /// Gives the drive `share` (0…1) of its torque limit from now on: a lost channel or
+    /// winding, a tripped inverter (0: its current held at zero, the shaft coasting). Only the
+    /// PMSM drive models it.
     pub fn set_torque_available(&mut self, share: f64) -> Result<(), String> {
         match self {
             Drive::Pmsm(d) => {

@@ -13,7 +13,7 @@ pub fn resources() -> PathBuf {
     repo().join("resources")
 }
 
-/// An empty folder of this test process's own, `<what>-<name>` under the temporary directory.
+/// An empty folder of this test process's own, `<what>-<name>` among its scratch folders.
 pub fn scratch(what: &str, name: &str) -> PathBuf {
     vsdeha_harness::scratch::folder(&format!("{what}-{name}")).expect("a scratch folder")
 }
