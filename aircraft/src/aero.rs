@@ -97,10 +97,10 @@ pub fn coefficients(
     roll += ls + t.roll_rate.roll.at(&at) * rates.p + t.yaw_rate.roll.at(&at) * rates.r;
     yaw += ns + t.roll_rate.yaw.at(&at) * rates.p + t.yaw_rate.yaw.at(&at) * rates.r;
     let mut symmetric = |s: &crate::tables::Symmetric, l: f64, r: f64| {
-        let mean = 0.5 * (l + r);
-        normal += s.normal.at(&at, mean);
-        axial += s.axial.at(&at, mean);
-        pitch += s.pitch.at(&at, mean);
+        let mean = s.normal.point(0.5 * (l + r));
+        normal += s.normal.at_point(&at, &mean);
+        axial += s.axial.at_point(&at, &mean);
+        pitch += s.pitch.at_point(&at, &mean);
     };
     symmetric(
         &t.inner_elevon.symmetric,
@@ -121,11 +121,15 @@ pub fn coefficients(
         let half = 0.5 * (d.get(l) - d.get(r));
         // the pair's symmetric setting changes its aileron power (ADMIRE's crmda term)
         let mean = 0.5 * (d.get(l) + d.get(r));
-        let (size, sign) = (half.abs(), half.signum());
-        axial += a.axial.at(&at, size);
-        side += sign * a.side.at(&at, size) + a.side_coupling_per_rad.at(&at, mean) * half;
-        roll += sign * a.roll.at(&at, size) + a.roll_coupling_per_rad.at(&at, mean) * half;
-        yaw += sign * a.yaw.at(&at, size) + a.yaw_coupling_per_rad.at(&at, mean) * half;
+        let (size, sign) = (a.roll.point(half.abs()), half.signum());
+        let mean = a.roll_coupling_per_rad.point(mean);
+        axial += a.axial.at_point(&at, &size);
+        side += sign * a.side.at_point(&at, &size)
+            + a.side_coupling_per_rad.at_point(&at, &mean) * half;
+        roll += sign * a.roll.at_point(&at, &size)
+            + a.roll_coupling_per_rad.at_point(&at, &mean) * half;
+        yaw +=
+            sign * a.yaw.at_point(&at, &size) + a.yaw_coupling_per_rad.at_point(&at, &mean) * half;
     }
     let canard_half = 0.5 * (d.get(LeftCanard) - d.get(RightCanard));
     let (yc, lc, nc) = lateral(&t.canard.antisymmetric, canard_half);

@@ -109,23 +109,83 @@ pub enum DeflectionAxis {
     Magnitude,
 }
 
-/// An increment over (Mach, deflection, α): `values[mach][deflection][alpha]`.
+/// An increment over (Mach, deflection, α) as its file gives it: `values[mach][deflection][alpha]`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
+struct Table3File {
+    unit: String,
+    source: String,
+    deflection_deg: Vec<f64>,
+    values: Vec<Vec<Vec<f64>>>,
+}
+
+/// An increment over (Mach, deflection, α): `values[mach][deflection][alpha]`, looked up from a
+/// copy in one block (a look-up then reads one array, not three levels of them: the tables
+/// took a third of a flight with ADMIRE's own actuators).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(from = "Table3File")]
 pub struct Table3 {
     pub unit: String,
     pub source: String,
     pub deflection_deg: Vec<f64>,
     pub values: Vec<Vec<Vec<f64>>>,
+    /// `values` row after row, when every row has `row_len` values (else empty: `check` refuses)
+    block: Vec<f64>,
+    row_len: usize,
+}
+
+impl From<Table3File> for Table3 {
+    fn from(f: Table3File) -> Self {
+        let row_len = f.values.first().and_then(|m| m.first()).map_or(0, Vec::len);
+        let rectangular = f
+            .values
+            .iter()
+            .all(|m| m.len() == f.deflection_deg.len() && m.iter().all(|r| r.len() == row_len));
+        let block = if rectangular {
+            f.values.iter().flatten().flatten().copied().collect()
+        } else {
+            Vec::new()
+        };
+        Table3 {
+            unit: f.unit,
+            source: f.source,
+            deflection_deg: f.deflection_deg,
+            values: f.values,
+            block,
+            row_len,
+        }
+    }
+}
+
+/// Where a deflection falls on a table's deflection axis: found once for the tables of a group,
+/// which share their axis (`AeroTables::check`).
+#[derive(Debug, Clone, Copy)]
+pub struct DeflectionPoint {
+    index: usize,
+    weight: f64,
 }
 
 impl Table3 {
     pub fn at(&self, g: &GridPoint, deflection_rad: f64) -> f64 {
-        let (k, wd) = bracket(&self.deflection_deg, deflection_rad.to_degrees());
+        self.at_point(g, &self.point(deflection_rad))
+    }
+
+    /// Where `deflection_rad` falls on this table's deflection axis.
+    pub fn point(&self, deflection_rad: f64) -> DeflectionPoint {
+        let (index, weight) = bracket(&self.deflection_deg, deflection_rad.to_degrees());
+        DeflectionPoint { index, weight }
+    }
+
+    /// The increment at `g` and a deflection point found on this table's axis (or on one equal
+    /// to it).
+    pub fn at_point(&self, g: &GridPoint, d: &DeflectionPoint) -> f64 {
+        let (k, wd) = (d.index, d.weight);
+        let rows = self.deflection_deg.len();
         let plane = |i: usize| {
             let at_deflection = |j: usize| {
-                let r = &self.values[i][j];
-                lerp(r[g.alpha_index], r[g.alpha_index + 1], g.alpha_weight)
+                let start = (i * rows + j) * self.row_len + g.alpha_index;
+                let r = &self.block[start..start + 2];
+                lerp(r[0], r[1], g.alpha_weight)
             };
             lerp(at_deflection(k), at_deflection(k + 1), wd)
         };
@@ -337,18 +397,22 @@ impl AeroTables {
         }
         use DeflectionAxis::{Magnitude, Signed};
         let mut three: Vec<(String, &str, DeflectionAxis, &Table3)> = Vec::new();
+        // the tables of a group over one argument share its axis: it is located once for them
+        let mut groups: Vec<(String, Vec<(&str, &Table3)>)> = Vec::new();
         for (name, s) in [
             ("inner_elevon.symmetric", &self.inner_elevon.symmetric),
             ("outer_elevon.symmetric", &self.outer_elevon.symmetric),
             ("canard.symmetric", &self.canard.symmetric),
         ] {
-            for (field, t) in [
+            let group = [
                 ("normal", &s.normal),
                 ("axial", &s.axial),
                 ("pitch", &s.pitch),
-            ] {
+            ];
+            for (field, t) in group {
                 three.push((format!("{name}.{field}"), "-", Signed, t));
             }
+            groups.push((name.to_string(), group.to_vec()));
         }
         for (name, p) in [
             (
@@ -360,24 +424,37 @@ impl AeroTables {
                 &self.outer_elevon.antisymmetric,
             ),
         ] {
-            for (field, t) in [
+            let odd = [
                 ("roll", &p.roll),
                 ("side", &p.side),
                 ("yaw", &p.yaw),
                 ("axial", &p.axial),
-            ] {
+            ];
+            for (field, t) in odd {
                 three.push((format!("{name}.{field}"), "-", Magnitude, t));
             }
-            for (field, t) in [
+            let couplings = [
                 ("roll_coupling_per_rad", &p.roll_coupling_per_rad),
                 ("side_coupling_per_rad", &p.side_coupling_per_rad),
                 ("yaw_coupling_per_rad", &p.yaw_coupling_per_rad),
-            ] {
+            ];
+            for (field, t) in couplings {
                 three.push((format!("{name}.{field}"), PER_HALF, Signed, t));
             }
+            groups.push((name.to_string(), odd.to_vec()));
+            groups.push((name.to_string(), couplings.to_vec()));
         }
         for (name, unit, axis, t) in three {
             t.check(&name, unit, axis, grid)?;
+        }
+        for (name, group) in groups {
+            let (first, axis) = (group[0].0, &group[0].1.deflection_deg);
+            if let Some((field, _)) = group.iter().find(|(_, t)| &t.deflection_deg != axis) {
+                return Err(format!(
+                    "{name}.{field}.deflection_deg: differs from {name}.{first}'s, which the \
+                     look-ups share"
+                ));
+            }
         }
         Ok(())
     }
@@ -395,5 +472,68 @@ mod tests {
         assert_eq!(bracket(&b, 2.0), (1, 0.5));
         assert_eq!(bracket(&b, 5.0), (1, 1.0));
         assert_eq!(bracket(&b, f64::NAN), (0, 0.0));
+    }
+
+    fn shipped() -> AeroTables {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../resources/aircraft/admire-aero.toml");
+        let t: AeroTables = crate::toml_file::read(&path).unwrap();
+        t.check().unwrap();
+        t
+    }
+
+    /// The look-up from the one block is the look-up through the file's nested rows, to the
+    /// bit, over the grid, between its points and beyond its ends.
+    #[test]
+    fn a_look_up_from_the_block_is_the_nested_rows_look_up() {
+        let t = shipped();
+        let table = &t.outer_elevon.symmetric.pitch;
+        let nested = |g: &GridPoint, deflection_rad: f64| {
+            let (k, wd) = bracket(&table.deflection_deg, deflection_rad.to_degrees());
+            let plane = |i: usize| {
+                let at_deflection = |j: usize| {
+                    let r = &table.values[i][j];
+                    lerp(r[g.alpha_index], r[g.alpha_index + 1], g.alpha_weight)
+                };
+                lerp(at_deflection(k), at_deflection(k + 1), wd)
+            };
+            lerp(plane(g.mach_index), plane(g.mach_index + 1), g.mach_weight)
+        };
+        for mach in [0.0, 0.22, 0.5, 0.77, 1.1, 3.0] {
+            for alpha_deg in [-20.0, -3.3, 0.0, 7.9, 21.0, 40.0, 120.0] {
+                let g = t.point(mach, f64::to_radians(alpha_deg));
+                for d_deg in [-40.0, -30.0, -12.5, 0.0, 3.3, 29.9, 30.0, 45.0] {
+                    let d = f64::to_radians(d_deg);
+                    assert_eq!(
+                        table.at(&g, d).to_bits(),
+                        nested(&g, d).to_bits(),
+                        "Mach {mach}, α {alpha_deg}°, δ {d_deg}°"
+                    );
+                }
+            }
+        }
+    }
+
+    /// The tables of a group over one argument share their axis, which the look-ups locate once
+    /// for them: one that differs is refused, by name.
+    #[test]
+    fn a_group_whose_axes_differ_is_refused() {
+        let mut t = shipped();
+        t.outer_elevon.symmetric.pitch.deflection_deg[1] = -26.0;
+        let e = t.check().unwrap_err();
+        assert!(
+            e.contains("outer_elevon.symmetric.pitch.deflection_deg: differs from outer_elevon.symmetric.normal's"),
+            "{e}"
+        );
+        let mut t = shipped();
+        t.inner_elevon
+            .antisymmetric
+            .yaw_coupling_per_rad
+            .deflection_deg[0] = -31.0;
+        let e = t.check().unwrap_err();
+        assert!(
+            e.contains("inner_elevon.antisymmetric.yaw_coupling_per_rad"),
+            "{e}"
+        );
     }
 }
