@@ -160,7 +160,7 @@ impl From<Table3File> for Table3 {
 /// Where a deflection falls on a table's deflection axis: found once for the tables of a group,
 /// which share their axis (`AeroTables::check`).
 #[derive(Debug, Clone, Copy)]
-pub struct DeflectionPoint {
+pub(crate) struct DeflectionPoint {
     index: usize,
     weight: f64,
 }
@@ -171,16 +171,17 @@ impl Table3 {
     }
 
     /// Where `deflection_rad` falls on this table's deflection axis.
-    pub fn point(&self, deflection_rad: f64) -> DeflectionPoint {
+    pub(crate) fn point(&self, deflection_rad: f64) -> DeflectionPoint {
         let (index, weight) = bracket(&self.deflection_deg, deflection_rad.to_degrees());
         DeflectionPoint { index, weight }
     }
 
     /// The increment at `g` and a deflection point found on this table's axis (or on one equal
     /// to it).
-    pub fn at_point(&self, g: &GridPoint, d: &DeflectionPoint) -> f64 {
+    pub(crate) fn at_point(&self, g: &GridPoint, d: &DeflectionPoint) -> f64 {
         let (k, wd) = (d.index, d.weight);
         let rows = self.deflection_deg.len();
+        debug_assert!(k + 1 < rows && g.alpha_index + 1 < self.row_len);
         let plane = |i: usize| {
             let at_deflection = |j: usize| {
                 let start = (i * rows + j) * self.row_len + g.alpha_index;
@@ -228,6 +229,10 @@ impl Table3 {
                     "{block_name}: the increment at 0° deflection is not 0"
                 ));
             }
+        }
+        // the look-ups read the block: it must be the rows (it is, unless they changed since)
+        if self.row_len != grid.1 || !self.block.iter().eq(self.values.iter().flatten().flatten()) {
+            return Err(format!("{name}: its look-up block is not its rows"));
         }
         Ok(())
     }

@@ -14,6 +14,8 @@ use std::sync::OnceLock;
 
 const PREFIX: &str = "vsdeha-scratch-";
 const STARTING: &str = "vsdeha-scratch-starting-";
+/// a folder a sweep has taken (renamed under its lock): whatever of it is left goes
+const REMOVING: &str = "vsdeha-scratch-removing-";
 const LOCK: &str = ".lock";
 
 /// This process's folder and the lock that says it is in use.
@@ -22,7 +24,8 @@ struct Root {
     _lock: File,
 }
 
-/// This process's folder of scratch folders, made (and the ended ones removed) on first use.
+/// This process's folder of scratch folders, made (and the ended ones removed) on first use; a
+/// failure to make it stays the answer for the process.
 fn root() -> io::Result<&'static Path> {
     static ROOT: OnceLock<Result<Root, (io::ErrorKind, String)>> = OnceLock::new();
     match ROOT
@@ -43,33 +46,55 @@ fn make_root(tmp: &Path) -> io::Result<Root> {
     let named = |e: io::Error, p: &Path| io::Error::new(e.kind(), format!("{}: {e}", p.display()));
     std::fs::create_dir_all(&starting).map_err(|e| named(e, &starting))?;
     let lock_path = starting.join(LOCK);
-    let lock = File::create(&lock_path).map_err(|e| named(e, &lock_path))?;
-    lock.lock().map_err(|e| named(e, &lock_path))?;
     let path = tmp.join(format!("{PREFIX}{stamp}"));
-    std::fs::rename(&starting, &path).map_err(|e| named(e, &path))?;
-    Ok(Root { path, _lock: lock })
+    let locked = File::create(&lock_path)
+        .and_then(|lock| lock.lock().map(|()| lock))
+        .map_err(|e| named(e, &lock_path))
+        .and_then(|lock| {
+            std::fs::rename(&starting, &path)
+                .map(|()| lock)
+                .map_err(|e| named(e, &path))
+        });
+    match locked {
+        Ok(lock) => Ok(Root { path, _lock: lock }),
+        Err(e) => {
+            let _ = std::fs::remove_dir_all(&starting);
+            Err(e)
+        }
+    }
 }
 
-/// Removes the folders `vsdeha-scratch-…` in `dir` whose `.lock` no process holds. A folder
-/// without one is not judged (a process only names its folder so once it holds the lock).
+/// Removes the folders `vsdeha-scratch-…` in `dir` whose `.lock` no process holds: each is
+/// first renamed to `vsdeha-scratch-removing-…` under its lock (one sweep wins the rename), so
+/// a removal cut short leaves no lockless folder behind, and what such a removal left goes too.
+/// A folder without a lock is not judged (a process only names its folder so once it holds the
+/// lock), nor is one still starting.
 fn remove_ended_in(dir: &Path) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
     for e in entries.flatten() {
         let name = e.file_name();
-        let ours = name
-            .to_str()
-            .is_some_and(|n| n.starts_with(PREFIX) && !n.starts_with(STARTING));
-        if !ours || !e.path().is_dir() {
+        let Some(name) = name.to_str() else {
+            continue;
+        };
+        if !e.path().is_dir() || !name.starts_with(PREFIX) || name.starts_with(STARTING) {
+            continue;
+        }
+        if name.starts_with(REMOVING) {
+            let _ = std::fs::remove_dir_all(e.path());
             continue;
         }
         let Ok(lock) = File::open(e.path().join(LOCK)) else {
             continue;
         };
         if lock.try_lock().is_ok() {
+            let taken = dir.join(format!("{REMOVING}{}", &name[PREFIX.len()..]));
+            let renamed = std::fs::rename(e.path(), &taken).is_ok();
             drop(lock);
-            let _ = std::fs::remove_dir_all(e.path());
+            if renamed {
+                let _ = std::fs::remove_dir_all(&taken);
+            }
         }
     }
 }
@@ -138,8 +163,9 @@ impl Drop for Scratch {
 mod tests {
     use super::*;
 
-    /// A folder whose lock is free goes; one whose lock is held stays, as does this process's
-    /// own, one still starting, one without a lock and a file that only looks alike.
+    /// A folder whose lock is free goes, and so does what a removal left; one whose lock is
+    /// held stays, as does this process's own, one still starting, one without a lock and a
+    /// file that only looks alike.
     #[test]
     fn the_folders_of_ended_processes_are_removed() {
         let dir = folder("sweep").unwrap();
@@ -149,6 +175,7 @@ mod tests {
             "vsdeha-scratch-starting-13-1",
             "vsdeha-scratch-14-1",
             "vsdeha-scratch-15-1",
+            "vsdeha-scratch-removing-16-1",
         ];
         for name in &names[..4] {
             std::fs::create_dir_all(dir.join(name).join("flight")).unwrap();
@@ -157,11 +184,13 @@ mod tests {
             File::create(dir.join(name).join(LOCK)).unwrap();
         }
         std::fs::write(dir.join(names[4]), "a file").unwrap();
+        std::fs::create_dir_all(dir.join(names[5]).join("flight")).unwrap();
         let held = File::open(dir.join(names[1]).join(LOCK)).unwrap();
         held.lock().unwrap();
         remove_ended_in(&dir);
         let left: Vec<bool> = names.iter().map(|n| dir.join(n).exists()).collect();
-        assert_eq!(left, [false, true, true, true, true]);
+        assert_eq!(left, [false, true, true, true, true, false]);
+        assert!(!dir.join("vsdeha-scratch-removing-11-1").exists());
         drop(held);
         remove_ended_in(&dir);
         assert!(!dir.join(names[1]).exists());

@@ -156,6 +156,9 @@ fn every_packaged() -> &'static [(String, PathBuf)] {
     static FMUS: std::sync::OnceLock<Vec<(String, PathBuf)>> = std::sync::OnceLock::new();
     FMUS.get_or_init(|| {
         let lib = fmu_library();
+        // the folder these were once packaged into, one per process beside the library and
+        // never removed
+        let _ = std::fs::remove_dir_all(lib.parent().expect("profile dir").join("test-fmu"));
         let out = vsdeha_harness::scratch::folder("test-fmu").expect("a scratch folder");
         let paths = vsdeha_harness::package::package_all(&resources(), &out, Some(&lib))
             .expect("packaging");
