@@ -125,10 +125,11 @@ struct Table3File {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(from = "Table3File")]
 pub struct Table3 {
-    pub unit: String,
-    pub source: String,
-    pub deflection_deg: Vec<f64>,
-    pub values: Vec<Vec<Vec<f64>>>,
+    unit: String,
+    source: String,
+    deflection_deg: Vec<f64>,
+    /// as the file gives them, for `check`'s messages (private, so `block` cannot fall behind)
+    values: Vec<Vec<Vec<f64>>>,
     /// `values` row after row, when every row has `row_len` values (else empty: `check` refuses)
     block: Vec<f64>,
     row_len: usize,
@@ -229,10 +230,6 @@ impl Table3 {
                     "{block_name}: the increment at 0° deflection is not 0"
                 ));
             }
-        }
-        // the look-ups read the block: it must be the rows (it is, unless they changed since)
-        if self.row_len != grid.1 || !self.block.iter().eq(self.values.iter().flatten().flatten()) {
-            return Err(format!("{name}: its look-up block is not its rows"));
         }
         Ok(())
     }

@@ -36,6 +36,11 @@ fn root() -> io::Result<&'static Path> {
     }
 }
 
+/// `e`, naming the path it is about.
+fn named(e: io::Error, p: &Path) -> io::Error {
+    io::Error::new(e.kind(), format!("{}: {e}", p.display()))
+}
+
 fn make_root(tmp: &Path) -> io::Result<Root> {
     remove_ended_in(tmp);
     let nanos = std::time::SystemTime::now()
@@ -43,7 +48,6 @@ fn make_root(tmp: &Path) -> io::Result<Root> {
         .map_or(0, |d| d.as_nanos());
     let stamp = format!("{}-{nanos}", std::process::id());
     let starting = tmp.join(format!("{STARTING}{stamp}"));
-    let named = |e: io::Error, p: &Path| io::Error::new(e.kind(), format!("{}: {e}", p.display()));
     std::fs::create_dir_all(&starting).map_err(|e| named(e, &starting))?;
     let lock_path = starting.join(LOCK);
     let path = tmp.join(format!("{PREFIX}{stamp}"));
@@ -120,12 +124,11 @@ fn inside(name: &str) -> io::Result<PathBuf> {
 /// with `/` makes nested folders. An error names the folder.
 pub fn folder(name: &str) -> io::Result<PathBuf> {
     let d = inside(name)?;
-    let named = |e: io::Error| io::Error::new(e.kind(), format!("{}: {e}", d.display()));
     match std::fs::remove_dir_all(&d) {
-        Err(e) if e.kind() != io::ErrorKind::NotFound => return Err(named(e)),
+        Err(e) if e.kind() != io::ErrorKind::NotFound => return Err(named(e, &d)),
         _ => {}
     }
-    std::fs::create_dir_all(&d).map_err(named)?;
+    std::fs::create_dir_all(&d).map_err(|e| named(e, &d))?;
     Ok(d)
 }
 
@@ -134,8 +137,7 @@ pub fn folder(name: &str) -> io::Result<PathBuf> {
 pub fn path(name: &str) -> io::Result<PathBuf> {
     let p = inside(name)?;
     if let Some(parent) = p.parent() {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", parent.display())))?;
+        std::fs::create_dir_all(parent).map_err(|e| named(e, parent))?;
     }
     Ok(p)
 }
